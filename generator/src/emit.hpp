@@ -1,0 +1,18 @@
+// Writes the C++ header and the Graphviz graph of a checked config.
+#pragma once
+
+#include <string>
+
+#include "model.hpp"
+
+namespace borg::gen {
+
+struct emit_options {
+    std::string namespace_name;  // a or a::b
+    std::string config_name;     // as the conditions' `where` shows it: behaviors.config
+};
+
+[[nodiscard]] std::string emit_header(const config& cfg, const emit_options& options);
+[[nodiscard]] std::string emit_dot(const config& cfg);
+
+}  // namespace borg::gen

@@ -1,0 +1,29 @@
+// borg-gen as a library: behaviors.config text in, header and graph out.
+#pragma once
+
+#include <cstddef>
+#include <string>
+
+namespace borg::gen {
+
+struct generate_options {
+    std::string namespace_name = "borg_behaviors";
+};
+
+struct generate_result {
+    std::string header;      // the C++ header, empty on errors
+    std::string dot;         // the Graphviz graph, empty on errors
+    std::string errors;      // every error, formatted as FILE:LINE:COL: error: ...
+    std::size_t error_count = 0;
+    [[nodiscard]] bool ok() const noexcept { return error_count == 0; }
+};
+
+/// Reads, checks and emits. `file_name` is used in messages and in the
+/// conditions' places (only its last component).
+[[nodiscard]] generate_result generate(const std::string& file_name, const std::string& text,
+                                       const generate_options& options = {});
+
+/// Why `ns` cannot be a C++ namespace name (a or a::b), or empty.
+[[nodiscard]] std::string namespace_problem(const std::string& ns);
+
+}  // namespace borg::gen

@@ -1,0 +1,55 @@
+// borg/condition.hpp - the condition DSL: the same expression templates
+// borg-gen emits for behaviors.config, for conditions written in C++.
+//
+//   using namespace borg::conditions;
+//   constexpr auto c = isnow(mem::cup_holding == true) && child<"grab">.finished();
+//
+// Types are checked at compile time with the rules of borg/expr/operators.hpp;
+// a mismatch is a static_assert that says what is wrong.
+#pragma once
+
+#include "borg/expr/named_condition.hpp"
+#include "borg/expr/node.hpp"
+#include "borg/expr/operators.hpp"
+#include "borg/expr/queries.hpp"
+#include "borg/expr/terminals.hpp"
+#include "borg/expr/value.hpp"
+
+namespace borg {
+
+using expr::boolean_condition;
+using expr::child_query;
+using expr::child_state;
+using expr::condition_node;
+using expr::isnow;
+using expr::keys_read_t;
+using expr::lit;
+using expr::maybe;
+using expr::named_condition;
+using expr::wasever;
+
+/// The memory key declared by Key, as a condition: `borg::key<keys::cup_holding>`.
+template <class Key>
+inline constexpr expr::memory_key<Key> key{};
+
+/// The parameter `self.<Name>` held in member Member of the parameter struct:
+/// `borg::param<"location", &goto_location_params::location>`.
+template <fixed_string Name, auto Member>
+inline constexpr expr::parameter<Name, Member> param{};
+
+/// The child named Name of the running implementation:
+/// `borg::child<"grab">.finished()`.
+template <fixed_string Name>
+inline constexpr expr::child_ref<Name> child{};
+
+/// Everything a condition written in C++ needs, for a using-directive.
+namespace conditions {
+using borg::child;
+using borg::isnow;
+using borg::key;
+using borg::lit;
+using borg::param;
+using borg::wasever;
+}  // namespace conditions
+
+}  // namespace borg

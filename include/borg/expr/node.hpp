@@ -1,0 +1,58 @@
+// borg/expr/node.hpp - what a condition expression is, and what it reads.
+//
+// A condition is a tree of small literal types (an expression template).
+// Every node has:
+//   value_type                 bool, std::int64_t, double, std::string_view or an enum
+//   keys_read                  borg::type_list of the memory keys it reads
+//   reads_child_status         true if a child's status appears in it
+//   has_memory_query           true if m.isnow / m.wasever appears in it
+//   eval(env)                  borg::expr::maybe<value_type>, see evaluate.hpp
+#pragma once
+
+#include <concepts>
+#include <type_traits>
+
+#include "borg/expr/value.hpp"
+#include "borg/type_list.hpp"
+
+namespace borg::expr {
+
+/// A node of a condition expression.
+template <class T>
+concept condition_node = requires {
+    typename std::remove_cvref_t<T>::value_type;
+    typename std::remove_cvref_t<T>::keys_read;
+    { std::remove_cvref_t<T>::reads_child_status } -> std::convertible_to<bool>;
+    { std::remove_cvref_t<T>::has_memory_query } -> std::convertible_to<bool>;
+    requires std::remove_cvref_t<T>::is_condition_node;
+};
+
+/// The memory keys a condition reads, each once.
+template <condition_node E>
+using keys_read_t = typename std::remove_cvref_t<E>::keys_read;
+
+/// True when a condition reads at least one memory key.
+template <condition_node E>
+inline constexpr bool reads_memory_v = keys_read_t<E>::size != 0;
+
+/// True when a condition names the status of a child behavior.
+template <condition_node E>
+inline constexpr bool reads_child_status_v = std::remove_cvref_t<E>::reads_child_status;
+
+/// True when m.isnow or m.wasever appears in a condition.
+template <condition_node E>
+inline constexpr bool has_memory_query_v = std::remove_cvref_t<E>::has_memory_query;
+
+/// The value type a condition computes.
+template <condition_node E>
+using value_type_of_t = typename std::remove_cvref_t<E>::value_type;
+
+/// A condition whose value is true or false: what a precondition,
+/// postcondition or exception must be.
+template <class E>
+concept boolean_condition = condition_node<E> && std::same_as<value_type_of_t<E>, bool>;
+
+template <class T>
+concept number_type = std::same_as<T, std::int64_t> || std::same_as<T, double>;
+
+}  // namespace borg::expr

@@ -1,0 +1,357 @@
+// borg/expr/operators.hpp - `== != < <= > >=`, `+ - * /`, unary `-`, and
+// `and or not` (`&& || !`) on conditions, each checked for types at
+// compile time.
+//
+// Type rules (the same ones borg-gen applies to behaviors.config):
+//   ==  !=         number with number, or two values of one type
+//                  (bool, string, or one enumeration)
+//   <  <= >  >=    number with number
+//   +  -  *  /     number with number: integer if both are, else float
+//   unary -        number
+//   and or not     bool
+// Unknown values (a memory key never written, integer overflow, division
+// by zero) make a comparison false and count as false in `and or not`.
+#pragma once
+
+#include <cstdint>
+#include <string_view>
+#include <type_traits>
+
+#include "borg/expr/node.hpp"
+#include "borg/expr/terminals.hpp"
+
+namespace borg::expr {
+
+// ---------------------------------------------------------------- operators
+
+struct op_equal {
+    static constexpr std::string_view symbol = "==";
+};
+struct op_not_equal {
+    static constexpr std::string_view symbol = "!=";
+};
+struct op_less {
+    static constexpr std::string_view symbol = "<";
+};
+struct op_less_equal {
+    static constexpr std::string_view symbol = "<=";
+};
+struct op_greater {
+    static constexpr std::string_view symbol = ">";
+};
+struct op_greater_equal {
+    static constexpr std::string_view symbol = ">=";
+};
+struct op_plus {
+    static constexpr std::string_view symbol = "+";
+};
+struct op_minus {
+    static constexpr std::string_view symbol = "-";
+};
+struct op_times {
+    static constexpr std::string_view symbol = "*";
+};
+struct op_divide {
+    static constexpr std::string_view symbol = "/";
+};
+struct op_and {
+    static constexpr std::string_view symbol = "and";
+};
+struct op_or {
+    static constexpr std::string_view symbol = "or";
+};
+
+template <class Op>
+inline constexpr bool is_equality_v = std::is_same_v<Op, op_equal> || std::is_same_v<Op, op_not_equal>;
+template <class Op>
+inline constexpr bool is_ordering_v = std::is_same_v<Op, op_less> || std::is_same_v<Op, op_less_equal> ||
+                                      std::is_same_v<Op, op_greater> || std::is_same_v<Op, op_greater_equal>;
+template <class Op>
+inline constexpr bool is_arithmetic_v = std::is_same_v<Op, op_plus> || std::is_same_v<Op, op_minus> ||
+                                        std::is_same_v<Op, op_times> || std::is_same_v<Op, op_divide>;
+template <class Op>
+inline constexpr bool is_logical_v = std::is_same_v<Op, op_and> || std::is_same_v<Op, op_or>;
+
+// ---------------------------------------------------------------- type rules
+
+/// Two value types that `==` and `!=` accept.
+template <class L, class R>
+inline constexpr bool equality_comparable_v =
+    (number_type<L> && number_type<R>) || std::is_same_v<L, R>;
+
+/// The value type of `L op R` for an arithmetic operator.
+template <class L, class R>
+using arithmetic_result_t =
+    std::conditional_t<std::is_same_v<L, std::int64_t> && std::is_same_v<R, std::int64_t>,
+                       std::int64_t, double>;
+
+// ---------------------------------------------------------------- evaluation
+
+namespace detail {
+
+template <class T>
+constexpr double as_double(T v) noexcept {
+    return static_cast<double>(v);
+}
+
+template <class Op, class L, class R>
+constexpr bool compare(L a, R b) noexcept {
+    if constexpr (number_type<L> && number_type<R> && !std::is_same_v<L, R>) {
+        return compare<Op>(as_double(a), as_double(b));
+    } else if constexpr (std::is_same_v<Op, op_equal>) {
+        return a == b;
+    } else if constexpr (std::is_same_v<Op, op_not_equal>) {
+        return a != b;
+    } else if constexpr (std::is_same_v<Op, op_less>) {
+        return a < b;
+    } else if constexpr (std::is_same_v<Op, op_less_equal>) {
+        return a <= b;
+    } else if constexpr (std::is_same_v<Op, op_greater>) {
+        return a > b;
+    } else {
+        return a >= b;
+    }
+}
+
+template <class Op>
+constexpr maybe<std::int64_t> integer_arithmetic(std::int64_t a, std::int64_t b) noexcept {
+    std::int64_t r = 0;
+    bool overflow = false;
+    if constexpr (std::is_same_v<Op, op_plus>) {
+        overflow = __builtin_add_overflow(a, b, &r);
+    } else if constexpr (std::is_same_v<Op, op_minus>) {
+        overflow = __builtin_sub_overflow(a, b, &r);
+    } else if constexpr (std::is_same_v<Op, op_times>) {
+        overflow = __builtin_mul_overflow(a, b, &r);
+    } else {
+        if (b == 0 || (a == INT64_MIN && b == -1)) return {};
+        r = a / b;
+    }
+    if (overflow) return {};
+    return known(r);
+}
+
+template <class Op>
+constexpr maybe<double> float_arithmetic(double a, double b) noexcept {
+    if constexpr (std::is_same_v<Op, op_plus>) return known(a + b);
+    else if constexpr (std::is_same_v<Op, op_minus>) return known(a - b);
+    else if constexpr (std::is_same_v<Op, op_times>) return known(a * b);
+    else {
+        if (b == 0.0) return {};
+        return known(a / b);
+    }
+}
+
+}  // namespace detail
+
+/// `lhs Op rhs`.
+template <class Op, condition_node L, condition_node R>
+struct binary {
+    static constexpr bool is_condition_node = true;
+    using lhs_value = value_type_of_t<L>;
+    using rhs_value = value_type_of_t<R>;
+    using value_type =
+        std::conditional_t<is_arithmetic_v<Op>, arithmetic_result_t<lhs_value, rhs_value>, bool>;
+    using keys_read = list_union_t<keys_read_t<L>, keys_read_t<R>>;
+    static constexpr bool reads_child_status = reads_child_status_v<L> || reads_child_status_v<R>;
+    static constexpr bool has_memory_query = has_memory_query_v<L> || has_memory_query_v<R>;
+
+    L lhs;
+    R rhs;
+
+    template <class Env>
+    constexpr maybe<value_type> eval(const Env& env) const noexcept {
+        const auto a = lhs.eval(env);
+        const auto b = rhs.eval(env);
+        if constexpr (is_logical_v<Op>) {
+            const bool x = a.known && a.value;
+            const bool y = b.known && b.value;
+            return known(std::is_same_v<Op, op_and> ? (x && y) : (x || y));
+        } else if constexpr (is_arithmetic_v<Op>) {
+            if (!a.known || !b.known) return {};
+            if constexpr (std::is_same_v<value_type, std::int64_t>)
+                return detail::integer_arithmetic<Op>(a.value, b.value);
+            else
+                return detail::float_arithmetic<Op>(detail::as_double(a.value), detail::as_double(b.value));
+        } else {
+            return known(a.known && b.known && detail::compare<Op>(a.value, b.value));
+        }
+    }
+};
+
+struct op_not {
+    static constexpr std::string_view symbol = "not";
+};
+struct op_negate {
+    static constexpr std::string_view symbol = "-";
+};
+
+/// `not e` or `-e`.
+template <class Op, condition_node E>
+struct unary {
+    static constexpr bool is_condition_node = true;
+    using value_type = std::conditional_t<std::is_same_v<Op, op_not>, bool, value_type_of_t<E>>;
+    using keys_read = keys_read_t<E>;
+    static constexpr bool reads_child_status = reads_child_status_v<E>;
+    static constexpr bool has_memory_query = has_memory_query_v<E>;
+
+    E operand;
+
+    template <class Env>
+    constexpr maybe<value_type> eval(const Env& env) const noexcept {
+        const auto a = operand.eval(env);
+        if constexpr (std::is_same_v<Op, op_not>) {
+            return known(!(a.known && a.value));
+        } else {
+            if (!a.known) return {};
+            if constexpr (std::is_same_v<value_type, std::int64_t>) {
+                if (a.value == INT64_MIN) return {};
+            }
+            return known(static_cast<value_type>(-a.value));
+        }
+    }
+};
+
+// ---------------------------------------------------------------- building
+
+/// A C++ value that may stand beside a condition node and becomes a literal.
+template <class T>
+concept literal_operand = !condition_node<T> && condition_value_type<std::remove_cvref_t<T>> &&
+                          (!string_value<std::remove_cvref_t<T>> ||
+                           std::is_same_v<std::remove_cvref_t<T>, std::string_view> ||
+                           std::is_array_v<std::remove_cvref_t<T>> ||
+                           std::is_same_v<std::decay_t<T>, const char*>);
+
+template <class T>
+concept operand = condition_node<T> || literal_operand<T>;
+
+/// A literal condition: `borg::lit(5)`, `borg::lit(location::kitchen)`.
+template <class T>
+    requires literal_operand<T>
+constexpr auto lit(const T& v) noexcept {
+    using V = condition_value_t<std::remove_cvref_t<T>>;
+    return literal<V>{static_cast<V>(v)};
+}
+
+/// A node as it is, a value as a literal.
+template <operand T>
+constexpr auto as_node(const T& v) noexcept {
+    if constexpr (condition_node<T>) return v;
+    else return lit(v);
+}
+
+template <class T>
+using node_t = decltype(as_node(std::declval<const T&>()));
+
+template <class L, class R>
+concept operand_pair = operand<L> && operand<R> && (condition_node<L> || condition_node<R>);
+
+template <class Op, class L, class R>
+constexpr auto make_comparison(const L& l, const R& r) noexcept {
+    using LN = node_t<L>;
+    using RN = node_t<R>;
+    using LV = value_type_of_t<LN>;
+    using RV = value_type_of_t<RN>;
+    if constexpr (is_ordering_v<Op>) {
+        static_assert(number_type<LV> && number_type<RV>,
+                      "borg condition: '<', '<=', '>' and '>=' compare numbers only (int or float)");
+    } else {
+        static_assert(equality_comparable_v<LV, RV>,
+                      "borg condition: '==' and '!=' compare a number with a number, or two values "
+                      "of one type (bool with bool, string with string, one enumeration with itself)");
+    }
+    return binary<Op, LN, RN>{as_node(l), as_node(r)};
+}
+
+template <class Op, class L, class R>
+constexpr auto make_arithmetic(const L& l, const R& r) noexcept {
+    using LN = node_t<L>;
+    using RN = node_t<R>;
+    static_assert(number_type<value_type_of_t<LN>> && number_type<value_type_of_t<RN>>,
+                  "borg condition: '+', '-', '*' and '/' need numbers (int or float) on both sides");
+    return binary<Op, LN, RN>{as_node(l), as_node(r)};
+}
+
+template <class Op, class L, class R>
+constexpr auto make_logical(const L& l, const R& r) noexcept {
+    using LN = node_t<L>;
+    using RN = node_t<R>;
+    static_assert(std::is_same_v<value_type_of_t<LN>, bool> && std::is_same_v<value_type_of_t<RN>, bool>,
+                  "borg condition: 'and' / 'or' (&&, ||) need bool on both sides; compare a number "
+                  "or string first, e.g. (x > 0)");
+    return binary<Op, LN, RN>{as_node(l), as_node(r)};
+}
+
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator==(const L& l, const R& r) noexcept {
+    return make_comparison<op_equal>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator!=(const L& l, const R& r) noexcept {
+    return make_comparison<op_not_equal>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator<(const L& l, const R& r) noexcept {
+    return make_comparison<op_less>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator<=(const L& l, const R& r) noexcept {
+    return make_comparison<op_less_equal>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator>(const L& l, const R& r) noexcept {
+    return make_comparison<op_greater>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator>=(const L& l, const R& r) noexcept {
+    return make_comparison<op_greater_equal>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator+(const L& l, const R& r) noexcept {
+    return make_arithmetic<op_plus>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator-(const L& l, const R& r) noexcept {
+    return make_arithmetic<op_minus>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator*(const L& l, const R& r) noexcept {
+    return make_arithmetic<op_times>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator/(const L& l, const R& r) noexcept {
+    return make_arithmetic<op_divide>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator&&(const L& l, const R& r) noexcept {
+    return make_logical<op_and>(l, r);
+}
+template <class L, class R>
+    requires operand_pair<L, R>
+constexpr auto operator||(const L& l, const R& r) noexcept {
+    return make_logical<op_or>(l, r);
+}
+template <condition_node E>
+constexpr auto operator!(const E& e) noexcept {
+    static_assert(std::is_same_v<value_type_of_t<E>, bool>,
+                  "borg condition: 'not' (!) needs a bool; compare a number or string first");
+    return unary<op_not, E>{e};
+}
+template <condition_node E>
+constexpr auto operator-(const E& e) noexcept {
+    static_assert(number_type<value_type_of_t<E>>, "borg condition: unary '-' needs a number");
+    return unary<op_negate, E>{e};
+}
+
+}  // namespace borg::expr

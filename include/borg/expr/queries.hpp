@@ -1,0 +1,100 @@
+// borg/expr/queries.hpp - the memory queries m.isnow(e) and m.wasever(e).
+//
+// m.isnow(e):   e holds on the latest values and every memory key in e was
+//               written within its freshness window.
+// m.wasever(e): e held right after some write since the memory started. The
+//               memory keeps one latch per wasever query, updated on each
+//               write to a key the query reads, so a fact that was true
+//               only between two ticks still counts.
+#pragma once
+
+#include <string_view>
+
+#include "borg/expr/node.hpp"
+
+namespace borg::expr {
+
+template <class Query, class E>
+constexpr void check_memory_query() noexcept {
+    static_assert(std::is_same_v<value_type_of_t<E>, bool>,
+                  "borg condition: m.isnow(...) and m.wasever(...) need a bool condition inside");
+    static_assert(reads_memory_v<E>,
+                  "borg condition: m.isnow(...) / m.wasever(...) around something that reads no "
+                  "memory key; write the condition without the memory query");
+    static_assert(!has_memory_query_v<E>,
+                  "borg condition: m.isnow(...) / m.wasever(...) cannot contain another memory query");
+    static_assert(!reads_child_status_v<E>,
+                  "borg condition: m.isnow(...) / m.wasever(...) cannot contain a child's status; "
+                  "put the status check outside the memory query");
+}
+
+namespace detail {
+template <class Keys>
+struct all_fresh;
+template <class... Keys>
+struct all_fresh<type_list<Keys...>> {
+    template <class Env>
+    static constexpr bool in(const Env& env) noexcept {
+        return (env.template fresh<Keys>() && ...);
+    }
+};
+}  // namespace detail
+
+/// m.isnow(e)
+template <condition_node E>
+struct isnow_query {
+    static constexpr bool is_condition_node = true;
+    using value_type = bool;
+    using keys_read = keys_read_t<E>;
+    static constexpr bool reads_child_status = false;
+    static constexpr bool has_memory_query = true;
+
+    E inner;
+
+    template <class Env>
+    constexpr maybe<bool> eval(const Env& env) const noexcept {
+        if (!detail::all_fresh<keys_read>::in(env)) return known(false);
+        const auto v = inner.eval(env);
+        return known(v.known && v.value);
+    }
+};
+
+/// m.wasever(e)
+template <condition_node E>
+struct wasever_query {
+    static constexpr bool is_condition_node = true;
+    using value_type = bool;
+    using keys_read = keys_read_t<E>;
+    static constexpr bool reads_child_status = false;
+    static constexpr bool has_memory_query = true;
+
+    E inner;
+
+    /// The latch's new value right after a write: e on the latest values.
+    template <class Env>
+    constexpr bool holds_now(const Env& env) const noexcept {
+        const auto v = inner.eval(env);
+        return v.known && v.value;
+    }
+
+    template <class Env>
+    constexpr maybe<bool> eval(const Env& env) const noexcept {
+        return known(env.wasever(*this));
+    }
+};
+
+/// `borg::isnow(mem::cup_holding == true)`
+template <condition_node E>
+constexpr auto isnow(const E& e) noexcept {
+    check_memory_query<isnow_query<E>, E>();
+    return isnow_query<E>{e};
+}
+
+/// `borg::wasever(mem::cup_holding == true)`
+template <condition_node E>
+constexpr auto wasever(const E& e) noexcept {
+    check_memory_query<wasever_query<E>, E>();
+    return wasever_query<E>{e};
+}
+
+}  // namespace borg::expr
