@@ -1,1 +1,1 @@
-# examples: added as they exist
+add_subdirectory(catalog)

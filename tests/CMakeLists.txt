@@ -15,6 +15,7 @@ function(borg_add_doctest name)
 endfunction()
 
 add_subdirectory(generator)
+add_subdirectory(generator_errors)
 add_subdirectory(conditions)
 add_subdirectory(compile_fail)
 add_subdirectory(install)

@@ -26,6 +26,9 @@ using expr::keys_read_t;
 using expr::lit;
 using expr::maybe;
 using expr::named_condition;
+using expr::has_memory_query_v;
+using expr::reads_child_status_v;
+using expr::reads_memory_v;
 using expr::wasever;
 
 /// The memory key declared by Key, as a condition: `borg::key<keys::cup_holding>`.
