@@ -64,3 +64,16 @@ expect("--check: status ${rc}" rc EQUAL 0)
 
 file(GLOB leftovers "${WORK}/*.tmp.*")
 expect("temporary files left: ${leftovers}" NOT leftovers)
+
+# The README's example of mistakes: each reported where it is.
+execute_process(COMMAND "${BORG_GEN}" "${SOURCE}/tests/configs/mistakes.config" -o "${WORK}/m.hpp"
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+expect("mistakes: status ${rc}" rc EQUAL 1)
+foreach(want "mistakes.config:9:26: error: undeclared memory key 'cup.holdng'; did you mean 'cup.holding'?"
+             "mistakes.config:12:41: error: type mismatch: '==' compares bool 'cup.holding' with the string 'kitchen'"
+             "mistakes.config:15:39: error: 'garage' is not a member of enumeration 'location'"
+             "mistakes.config:16:62: error: '=' is assignment, not a comparison; write '==' to compare"
+             "4 errors in")
+  string(FIND "${err}" "${want}" at)
+  expect("mistakes: missing '${want}' in:\n${err}" at GREATER -1)
+endforeach()
