@@ -38,13 +38,26 @@ function(borg_generate)
     list(APPEND args --dot "${dot}")
     list(APPEND outputs "${dot}")
   endif()
-  file(MAKE_DIRECTORY "${outdir}")
+  # borg-gen writes into existing directories only (HEADER may be a/b.hpp).
+  foreach(output IN LISTS outputs)
+    get_filename_component(output_dir "${output}" DIRECTORY)
+    file(MAKE_DIRECTORY "${output_dir}")
+  endforeach()
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND borg::borg-gen ${args}
     DEPENDS "${config}" borg::borg-gen
     COMMENT "borg-gen ${ARG_CONFIG}"
     VERBATIM)
+  # CMake runs a custom command only for targets of the directory that adds
+  # it. When TARGET was made in another directory, a target of this one runs
+  # borg-gen and TARGET waits for it.
+  get_target_property(target_dir ${ARG_TARGET} BINARY_DIR)
+  if(NOT target_dir STREQUAL CMAKE_CURRENT_BINARY_DIR)
+    string(MAKE_C_IDENTIFIER "${ARG_HEADER}" header_id)
+    add_custom_target(${ARG_TARGET}_borg_generate_${header_id} DEPENDS ${outputs})
+    add_dependencies(${ARG_TARGET} ${ARG_TARGET}_borg_generate_${header_id})
+  endif()
   target_sources(${ARG_TARGET} PRIVATE "${header}")
   target_include_directories(${ARG_TARGET} PRIVATE "${outdir}")
   target_link_libraries(${ARG_TARGET} PRIVATE borg::borg)

@@ -1,1 +1,2 @@
 add_subdirectory(catalog)
+add_subdirectory(walk_and_grab)

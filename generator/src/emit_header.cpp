@@ -228,6 +228,7 @@ private:
             out_ += "    static constexpr std::string_view name = " + cpp_string(b.name) + ";\n";
             out_ += "    static constexpr std::string_view description = " + cpp_string(b.description) + ";\n";
             out_ += "    using params_type = " + ns_ + "::" + b.name + "_params;\n";
+            out_ += "    using memory_schema = " + ns_ + "::memory_schema;\n";
             out_ += "    /// The parameters as conditions: self.<parameter>.\n    struct self {\n";
             for (auto& p : b.params)
                 out_ += "        static constexpr auto " + p.name + " = borg::param<" + cpp_string(p.name) + ", &" + ns_ +

@@ -21,7 +21,10 @@
 #include <limits>
 #include <string_view>
 
+#include <boost/hana/tuple.hpp>
+
 #include "borg/expr/named_condition.hpp"
+#include "borg/expr/terminals.hpp"
 
 namespace borg {
 
@@ -54,12 +57,45 @@ struct child_declaration {
     bool stop_on_exception = false;
 };
 
-/// `borg::declare_child<grab_object>("grab", {.object = "cup"}, precondition, true)`
+/// `borg::declare_child<grab_object>("grab", {.object = "cup"}, precondition, true)`:
+/// name, parameters, the precondition that starts it (a borg::named_condition),
+/// and whether an exception of the child stops it.
 template <class Behavior, class Precondition>
 constexpr child_declaration<Behavior, Precondition> declare_child(
     std::string_view name, typename Behavior::params_type params, Precondition precondition,
     bool stop_on_exception = false) noexcept {
     return {name, params, precondition, stop_on_exception};
+}
+
+/// The same from the catalog: `borg::declare_child("grab", ab.grab_object({.object = "cup"}), precondition)`.
+/// (Precondition comes first so that declare_child<B>(name, {...}, ...) picks the overload above.)
+template <class Precondition, class Behavior>
+constexpr child_declaration<Behavior, Precondition> declare_child(std::string_view name,
+                                                                  const behavior_spec<Behavior>& spec,
+                                                                  Precondition precondition,
+                                                                  bool stop_on_exception = false) noexcept {
+    return {name, spec.params, precondition, stop_on_exception};
+}
+
+/// A precondition written in C++: `borg::when(borg::isnow(mem::cup_visible == true))`,
+/// or with the text traces show: `borg::when("cup visible", ...)`.
+template <expr::condition_node E>
+constexpr auto when(E e) noexcept {
+    return expr::named_condition<E>{"(a condition written in C++)", e};
+}
+template <expr::condition_node E>
+constexpr auto when(std::string_view text, E e) noexcept {
+    return expr::named_condition<E>{text, e};
+}
+
+/// The precondition that always holds: the child starts with its parent.
+inline constexpr expr::named_condition<expr::literal<bool>> always{"True", expr::literal<bool>{true}};
+
+/// The children of an implementation written in C++:
+///   static constexpr auto children = borg::children(borg::declare_child(...), ...);
+template <class... Children>
+constexpr auto children(Children... c) noexcept {
+    return boost::hana::make_tuple(c...);
 }
 
 }  // namespace borg

@@ -37,7 +37,11 @@ public:
     [[nodiscard]] constexpr const char* c_str() const noexcept { return chars_; }
     constexpr operator std::string_view() const noexcept { return view(); }
 
-    friend constexpr bool operator==(const string& a, const string& b) noexcept {
+    // A template for strings of any capacity, so that `s == "cup"` (one
+    // user conversion, to std::string_view) and `s == other` (none) are
+    // never ambiguous.
+    template <std::size_t M>
+    friend constexpr bool operator==(const string& a, const string<M>& b) noexcept {
         return a.view() == b.view();
     }
     friend constexpr bool operator==(const string& a, std::string_view b) noexcept {

@@ -38,7 +38,20 @@ struct list_union<Acc, type_list<Ts...>, Lists...> {
     using type = typename list_union<typename append_unique<Acc, Ts...>::type, Lists...>::type;
 };
 
+template <class List, std::size_t I>
+struct type_at;
+template <class T, class... Ts>
+struct type_at<type_list<T, Ts...>, 0> {
+    using type = T;
+};
+template <class T, class... Ts, std::size_t I>
+struct type_at<type_list<T, Ts...>, I> : type_at<type_list<Ts...>, I - 1> {};
+
 }  // namespace detail
+
+/// The I-th type of List.
+template <class List, std::size_t I>
+using type_at_t = typename detail::type_at<List, I>::type;
 
 /// True when T is one of the types in List.
 template <class List, class T>

@@ -53,7 +53,7 @@ TEST_CASE("enumerations carry their names as written") {
 
 TEST_CASE("the memory schema lists every key with its type and freshness") {
     using keys = robot::memory_schema::keys;
-    static_assert(keys::size == 7);
+    static_assert(keys::size == 8);
     static_assert(std::is_same_v<robot::keys::locations::type, robot::location>);
     static_assert(std::is_same_v<robot::keys::robot_battery::type, double>);
     CHECK(robot::keys::cup_visible::freshness == 0.5);
@@ -95,7 +95,7 @@ TEST_CASE("postconditions and exceptions are typed conditions with their text an
     environment env;
     env.goto_params.location = robot::location::kitchen;
     CHECK(robot::goto_location::postcondition.text == "m.isnow(locations == self.location)");
-    CHECK(robot::goto_location::postcondition.where == "behaviors.config:23:20");
+    CHECK(robot::goto_location::postcondition.where == "behaviors.config:24:20");
     CHECK_FALSE(robot::goto_location::postcondition.holds(env));
     env.where = robot::location::kitchen;
     CHECK(robot::goto_location::postcondition.holds(env));

@@ -42,46 +42,53 @@ struct cup_visible {
     static constexpr std::size_t index = 1;
 };
 
+struct cup_distance {
+    static constexpr std::string_view name = "cup.distance";
+    using type = double;
+    static constexpr double freshness = 0.5;  // seconds
+    static constexpr std::size_t index = 2;
+};
+
 struct emptytable {
     static constexpr std::string_view name = "emptytable";
     using type = bool;
     static constexpr double freshness = 5.0;  // seconds
-    static constexpr std::size_t index = 2;
+    static constexpr std::size_t index = 3;
 };
 
 struct locations {
     static constexpr std::string_view name = "locations";
     using type = ::golden::location;
     static constexpr double freshness = 5.0;  // seconds
-    static constexpr std::size_t index = 3;
+    static constexpr std::size_t index = 4;
 };
 
 struct robot_battery {
     static constexpr std::string_view name = "robot.battery";
     using type = double;
     static constexpr double freshness = 5.0;  // seconds
-    static constexpr std::size_t index = 4;
+    static constexpr std::size_t index = 5;
 };
 
 struct robot_stalled {
     static constexpr std::string_view name = "robot.stalled";
     using type = bool;
     static constexpr double freshness = 0.3;  // seconds
-    static constexpr std::size_t index = 5;
+    static constexpr std::size_t index = 6;
 };
 
 struct person_visible {
     static constexpr std::string_view name = "person.visible";
     using type = bool;
     static constexpr double freshness = 0.5;  // seconds
-    static constexpr std::size_t index = 6;
+    static constexpr std::size_t index = 7;
 };
 
 }  // namespace keys
 
 /// What memory holds: every key of [memory].
 struct memory_schema {
-    using keys = borg::type_list<::golden::keys::cup_holding, ::golden::keys::cup_visible, ::golden::keys::emptytable, ::golden::keys::locations, ::golden::keys::robot_battery, ::golden::keys::robot_stalled, ::golden::keys::person_visible>;
+    using keys = borg::type_list<::golden::keys::cup_holding, ::golden::keys::cup_visible, ::golden::keys::cup_distance, ::golden::keys::emptytable, ::golden::keys::locations, ::golden::keys::robot_battery, ::golden::keys::robot_stalled, ::golden::keys::person_visible>;
     static constexpr double default_freshness = 5.0;
 };
 
@@ -90,6 +97,7 @@ namespace mem {
 
 inline constexpr borg::expr::memory_key<::golden::keys::cup_holding> cup_holding{};
 inline constexpr borg::expr::memory_key<::golden::keys::cup_visible> cup_visible{};
+inline constexpr borg::expr::memory_key<::golden::keys::cup_distance> cup_distance{};
 inline constexpr borg::expr::memory_key<::golden::keys::emptytable> emptytable{};
 inline constexpr borg::expr::memory_key<::golden::keys::locations> locations{};
 inline constexpr borg::expr::memory_key<::golden::keys::robot_battery> robot_battery{};
@@ -154,17 +162,18 @@ struct goto_location {
     static constexpr std::string_view name = "goto_location";
     static constexpr std::string_view description = "Drive to a named location.";
     using params_type = ::golden::goto_location_params;
+    using memory_schema = ::golden::memory_schema;
     /// The parameters as conditions: self.<parameter>.
     struct self {
         static constexpr auto location = borg::param<"location", &::golden::goto_location_params::location>;
     };
     static constexpr auto postcondition = borg::named_condition{"m.isnow(locations == self.location)",
         borg::isnow((::golden::mem::locations == borg::param<"location", &::golden::goto_location_params::location>)),
-        "behaviors.config:23:20"};
+        "behaviors.config:24:20"};
     static constexpr auto exceptions = boost::hana::make_tuple(
         borg::named_condition{"m.isnow(robot.stalled == true)",
             borg::isnow((::golden::mem::robot_stalled == borg::lit(true))),
-            "behaviors.config:24:20"});
+            "behaviors.config:25:20"});
     static constexpr double timeout = 60.0;  // seconds
     static constexpr borg::selector_kind selector = borg::selector_kind::interval_estimation;
     static constexpr borg::reward_kind reward = borg::reward_kind::success;
@@ -186,14 +195,18 @@ struct approach_object {
     static constexpr std::string_view name = "approach_object";
     static constexpr std::string_view description = "Drive up to a visible object until it is between the gripper paddles.";
     using params_type = ::golden::approach_object_params;
+    using memory_schema = ::golden::memory_schema;
     /// The parameters as conditions: self.<parameter>.
     struct self {
         static constexpr auto object = borg::param<"object", &::golden::approach_object_params::object>;
     };
-    static constexpr auto postcondition = borg::named_condition{"m.isnow(cup.visible == true) and m.wasever(cup.holding == false)",
-        (borg::isnow((::golden::mem::cup_visible == borg::lit(true))) && borg::wasever((::golden::mem::cup_holding == borg::lit(false)))),
-        "behaviors.config:46:18"};
-    static constexpr auto exceptions = boost::hana::make_tuple();
+    static constexpr auto postcondition = borg::named_condition{"m.isnow(cup.distance <= 0.05)",
+        borg::isnow((::golden::mem::cup_distance <= borg::lit(0.05))),
+        "behaviors.config:47:18"};
+    static constexpr auto exceptions = boost::hana::make_tuple(
+        borg::named_condition{"m.isnow(cup.visible == false)",
+            borg::isnow((::golden::mem::cup_visible == borg::lit(false))),
+            "behaviors.config:48:18"});
     static constexpr double timeout = 20.0;  // seconds
     static constexpr borg::selector_kind selector = borg::selector_kind::interval_estimation;
     static constexpr borg::reward_kind reward = borg::reward_kind::success;
@@ -215,12 +228,13 @@ struct close_gripper {
     static constexpr std::string_view name = "close_gripper";
     static constexpr std::string_view description = "Close the gripper paddles.";
     using params_type = ::golden::close_gripper_params;
+    using memory_schema = ::golden::memory_schema;
     /// The parameters as conditions: self.<parameter>.
     struct self {
     };
     static constexpr auto postcondition = borg::named_condition{"m.isnow(cup.holding == true)",
         borg::isnow((::golden::mem::cup_holding == borg::lit(true))),
-        "behaviors.config:51:18"};
+        "behaviors.config:53:18"};
     static constexpr auto exceptions = boost::hana::make_tuple();
     static constexpr double timeout = 5.0;  // seconds
     static constexpr borg::selector_kind selector = borg::selector_kind::interval_estimation;
@@ -241,14 +255,14 @@ struct grab_object_1_declaration {
             ::golden::approach_object_params{.object = "cup"},
             borg::named_condition{"m.isnow(cup.visible == true)",
                 borg::isnow((::golden::mem::cup_visible == borg::lit(true))),
-                "behaviors.config:39:103"},
+                "behaviors.config:40:103"},
             false),
         borg::declare_child<::golden::close_gripper>(
             "closegripper",
             ::golden::close_gripper_params{},
             borg::named_condition{"approach.finished()",
                 borg::child<"approach">.finished(),
-                "behaviors.config:40:74"},
+                "behaviors.config:41:74"},
             false));
 };
 
@@ -257,17 +271,18 @@ struct grab_object {
     static constexpr std::string_view name = "grab_object";
     static constexpr std::string_view description = "Approach the object, open the gripper and close it around the object.";
     using params_type = ::golden::grab_object_params;
+    using memory_schema = ::golden::memory_schema;
     /// The parameters as conditions: self.<parameter>.
     struct self {
         static constexpr auto object = borg::param<"object", &::golden::grab_object_params::object>;
     };
     static constexpr auto postcondition = borg::named_condition{"closegripper.finished()",
         borg::child<"closegripper">.finished(),
-        "behaviors.config:32:20"};
+        "behaviors.config:33:20"};
     static constexpr auto exceptions = boost::hana::make_tuple(
         borg::named_condition{"m.isnow(emptytable == true)",
             borg::isnow((::golden::mem::emptytable == borg::lit(true))),
-            "behaviors.config:33:20"});
+            "behaviors.config:34:20"});
     static constexpr double timeout = 30.0;  // seconds
     static constexpr borg::selector_kind selector = borg::selector_kind::interval_estimation;
     static constexpr borg::reward_kind reward = borg::reward_kind::success;
@@ -287,14 +302,14 @@ struct walk_and_grab_1_declaration {
             ::golden::grab_object_params{.object = "cup"},
             borg::named_condition{"m.isnow(cup.visible == true)",
                 borg::isnow((::golden::mem::cup_visible == borg::lit(true))),
-                "behaviors.config:61:111"},
+                "behaviors.config:63:111"},
             true),
         borg::declare_child<::golden::goto_location>(
             "walk_to_kitchen",
             ::golden::goto_location_params{.location = ::golden::location::kitchen},
             borg::named_condition{"self.grab.is_finished()",
                 borg::child<"grab">.finished(),
-                "behaviors.config:62:110"},
+                "behaviors.config:64:110"},
             false));
 };
 
@@ -303,16 +318,17 @@ struct walk_and_grab {
     static constexpr std::string_view name = "walk_and_grab";
     static constexpr std::string_view description = "Grab a cup and bring it to the kitchen (the architecture's example A.2).";
     using params_type = ::golden::walk_and_grab_params;
+    using memory_schema = ::golden::memory_schema;
     /// The parameters as conditions: self.<parameter>.
     struct self {
     };
-    static constexpr auto postcondition = borg::named_condition{"walk_to_kitchen.finished()",
-        borg::child<"walk_to_kitchen">.finished(),
-        "behaviors.config:56:18"};
+    static constexpr auto postcondition = borg::named_condition{"walk_to_kitchen.finished() and m.wasever(cup.holding == true)",
+        (borg::child<"walk_to_kitchen">.finished() && borg::wasever((::golden::mem::cup_holding == borg::lit(true)))),
+        "behaviors.config:58:18"};
     static constexpr auto exceptions = boost::hana::make_tuple(
         borg::named_condition{"m.isnow(robot.battery < 11.0)",
             borg::isnow((::golden::mem::robot_battery < borg::lit(11.0))),
-            "behaviors.config:57:19"});
+            "behaviors.config:59:19"});
     static constexpr double timeout = borg::no_timeout;  // seconds
     static constexpr borg::selector_kind selector = borg::selector_kind::interval_estimation;
     static constexpr borg::reward_kind reward = borg::reward_kind::success;
@@ -334,16 +350,17 @@ struct follow_me {
     static constexpr std::string_view name = "follow_me";
     static constexpr std::string_view description = "Follow the person in front of the robot until told to stop (example A.1).";
     using params_type = ::golden::follow_me_params;
+    using memory_schema = ::golden::memory_schema;
     /// The parameters as conditions: self.<parameter>.
     struct self {
     };
     static constexpr auto postcondition = borg::named_condition{"False",
         borg::lit(false),
-        "behaviors.config:67:18"};
+        "behaviors.config:69:18"};
     static constexpr auto exceptions = boost::hana::make_tuple(
         borg::named_condition{"m.isnow(robot.stalled == true)",
             borg::isnow((::golden::mem::robot_stalled == borg::lit(true))),
-            "behaviors.config:68:18"});
+            "behaviors.config:70:18"});
     static constexpr double timeout = borg::no_timeout;  // seconds
     static constexpr borg::selector_kind selector = borg::selector_kind::interval_estimation;
     static constexpr borg::reward_kind reward = borg::reward_kind::success;

@@ -113,6 +113,7 @@ struct leaf {
     static constexpr std::string_view name = "leaf";
     static constexpr std::string_view description = "";
     using params_type = ::golden::leaf_params;
+    using memory_schema = ::golden::memory_schema;
     /// The parameters as conditions: self.<parameter>.
     struct self {
         static constexpr auto limit = borg::param<"limit", &::golden::leaf_params::limit>;
@@ -172,6 +173,7 @@ struct parent {
     static constexpr std::string_view name = "parent";
     static constexpr std::string_view description = "A parent with two leaves; \"quotes\" and a \\ backslash.";
     using params_type = ::golden::parent_params;
+    using memory_schema = ::golden::memory_schema;
     /// The parameters as conditions: self.<parameter>.
     struct self {
     };

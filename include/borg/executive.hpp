@@ -1,0 +1,241 @@
+// borg/executive.hpp - the scheduler: start(params), tick(now), stop().
+//
+//   borg::executive<robot::walk_and_grab> exec;
+//   exec.start({});
+//   for (;;) { perceive(exec.memory(), t); exec.tick(t); t += 0.1; }
+//
+// The whole instance tree, the memory and every selector live in this one
+// object (sizeof is its size); nothing is allocated after construction, the
+// tick makes no virtual call and throws nothing. Time comes from the caller:
+// a `now` earlier than the last tick counts as no time passing and is
+// reported to the observer (trace_event::time_regression).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+#include <utility>
+
+#include <boost/hana/for_each.hpp>
+
+#include "borg/context.hpp"
+#include "borg/graph.hpp"
+#include "borg/instance.hpp"
+#include "borg/memory.hpp"
+#include "borg/select.hpp"
+#include "borg/trace.hpp"
+
+namespace borg {
+
+/// The body of a graph that drives no robot.
+struct no_body {};
+
+/// What the executive reports of one instance (see for_each_instance / find).
+struct instance_info {
+    std::string_view name;            // the child's name, or the root behavior's
+    std::string_view behavior;
+    std::string_view implementation;  // empty before the first start
+    borg::status state = status::idle;
+    bool failed = false;
+    std::size_t depth = 0;            // 0 for the root
+    std::uint32_t id = 0;
+    const failure_reason* first_reason = nullptr;
+    std::size_t reason_count = 0;
+    [[nodiscard]] constexpr const failure_reason* begin() const noexcept { return first_reason; }
+    [[nodiscard]] constexpr const failure_reason* end() const noexcept { return first_reason + reason_count; }
+};
+
+/// Runs the behavior graph below Root. Body is what implementations drive
+/// (ctx.body()); Observer receives the trace events (no_observer: none).
+template <class Root, class Body = no_body, class Observer = no_observer>
+class executive {
+    static_assert(graph_is_acyclic_v<Root>);
+
+public:
+    using root_behavior = Root;
+    using memory_type = borg::memory<typename Root::memory_schema, watched_queries_t<Root>>;
+    using behaviors = behaviors_in_graph_t<Root>;
+
+    /// An executive with a body of its own; `seed` seeds the selectors.
+    explicit executive(std::uint64_t seed = 1) noexcept
+        requires std::is_default_constructible_v<Body>
+        : owned_body_{std::in_place}, body_(&*owned_body_), selectors_(make_selectors(seed, behaviors{})) {
+        watch_all();
+    }
+    /// An executive driving `body`, reporting to `observer`.
+    explicit executive(Body& body, Observer observer = {}, std::uint64_t seed = 1) noexcept
+        : body_(&body), observer_(observer), selectors_(make_selectors(seed, behaviors{})) {
+        watch_all();
+    }
+    executive(const executive&) = delete;
+    executive& operator=(const executive&) = delete;
+
+    // ------------------------------------------------------------ running
+
+    /// Starts the root behavior (stopping a run in progress first). Its
+    /// clock starts now, or at the first tick if there was none yet.
+    void start(const typename Root::params_type& params = {}, bool stop_root_on_exception = false) {
+        root_.stop(*this, "started again");
+        root_.restart(*this);
+        root_.init(Root::name, params, stop_root_on_exception, next_id());
+        root_.start(*this);
+        started_before_first_tick_ = !ticked_;
+    }
+
+    /// One tick at time `now` (seconds on the caller's clock).
+    void tick(seconds now) {
+        if (!ticked_ && !std::isnan(now)) {
+            now_ = now;
+            ticked_ = true;
+            if (started_before_first_tick_) {
+                root_.restart_clock(now_);
+                started_before_first_tick_ = false;
+            }
+        } else if (!(now >= now_)) {
+            ++time_regressions_;
+            report_executive(trace_event::time_regression, "tick(now) earlier than the last tick, or NaN: no time passes");
+        } else {
+            now_ = now;
+        }
+        memory_.set_now(now_);
+        ++ticks_;
+        root_.tick(*this);
+    }
+
+    /// Stops the root behavior and everything below it.
+    void stop() { root_.stop(*this, "stopped by the executive"); }
+
+    // ------------------------------------------------------------ state
+
+    [[nodiscard]] constexpr borg::status status() const noexcept { return root_.state(); }
+    [[nodiscard]] constexpr bool failed() const noexcept { return root_.failed(); }
+    [[nodiscard]] constexpr const auto& reasons() const noexcept { return root_.reasons(); }
+    [[nodiscard]] constexpr const behavior_instance<Root>& root() const noexcept { return root_; }
+    [[nodiscard]] constexpr std::uint64_t ticks() const noexcept { return ticks_; }
+    [[nodiscard]] constexpr std::uint64_t time_regressions() const noexcept { return time_regressions_; }
+
+    /// Calls f(instance_info) for each live instance, parents before children.
+    template <class F>
+    void for_each_instance(F&& f) const {
+        auto visit = [&](const auto& instance, std::size_t depth) { f(info_of(instance, depth)); };
+        root_.for_each(visit, 0);
+    }
+
+    /// The instance at `path`, child names separated by '/', starting with the
+    /// root behavior's name: "walk_and_grab/grab/closegripper".
+    [[nodiscard]] std::optional<instance_info> find(std::string_view path) const {
+        std::array<std::string_view, 64> names{};
+        std::optional<instance_info> found;
+        for_each_instance([&](const instance_info& i) {
+            if (found || i.depth >= names.size()) return;
+            names[i.depth] = i.name;
+            std::string_view rest = path;
+            for (std::size_t d = 0; d <= i.depth; ++d) {
+                const std::size_t slash = rest.find('/');
+                const std::string_view part = rest.substr(0, slash);
+                if (part != names[d]) return;
+                if (d == i.depth) {
+                    if (slash == std::string_view::npos) found = i;
+                    return;
+                }
+                if (slash == std::string_view::npos) return;
+                rest.remove_prefix(slash + 1);
+            }
+        });
+        return found;
+    }
+
+    // ------------------------------------------------------------ what instances use
+
+    [[nodiscard]] constexpr memory_type& memory() noexcept { return memory_; }
+    [[nodiscard]] constexpr const memory_type& memory() const noexcept { return memory_; }
+    [[nodiscard]] constexpr Body& body() noexcept { return *body_; }
+    [[nodiscard]] constexpr Observer& observer() noexcept { return observer_; }
+    [[nodiscard]] constexpr seconds now() const noexcept { return now_; }
+
+    /// The selector of behavior B (shared by all its instances).
+    template <class B>
+    [[nodiscard]] constexpr auto& selector() noexcept {
+        return std::get<index_in_graph<B>()>(selectors_);
+    }
+
+    [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
+
+    template <class B>
+    constexpr void report(trace_event::kind_t kind, const behavior_instance<B>& instance,
+                          std::string_view detail) noexcept {
+        if constexpr (trace_observer<Observer>) {
+            observer_.on_event({kind, now_, instance.id(), instance.name(), B::name, instance.implementation_name(),
+                                detail});
+        }
+    }
+
+private:
+    template <class B>
+    static constexpr std::size_t index_in_graph() noexcept {
+        return []<class... G>(type_list<G...>) {
+            std::size_t i = 0, found = 0;
+            ((std::is_same_v<G, B> ? (found = i, ++i) : ++i), ...);
+            return found;
+        }(behaviors{});
+    }
+
+    template <class List>
+    struct selectors_of;
+    template <class... B>
+    struct selectors_of<type_list<B...>> {
+        using type = std::tuple<selector_of_t<B>...>;
+    };
+    template <class... B>
+    static typename selectors_of<behaviors>::type make_selectors(std::uint64_t seed, type_list<B...>) noexcept {
+        return [&]<std::size_t... K>(std::index_sequence<K...>) {
+            return typename selectors_of<behaviors>::type{selector_of<B>::make(seed + 0x9E3779B97F4A7C15ull * (K + 1))...};
+        }(std::index_sequence_for<B...>{});
+    }
+
+    constexpr void report_executive(trace_event::kind_t kind, std::string_view detail) noexcept {
+        if constexpr (trace_observer<Observer>) observer_.on_event({kind, now_, 0, "executive", Root::name, {}, detail});
+    }
+
+    template <class B>
+    static instance_info info_of(const behavior_instance<B>& i, std::size_t depth) noexcept {
+        return {i.name(), B::name, i.implementation_name(), i.state(), i.failed(), depth, i.id(),
+                i.reasons().begin(), i.reasons().size()};
+    }
+
+    /// Gives every m.wasever query of the graph its latch.
+    void watch_all() noexcept {
+        [&]<class... B>(type_list<B...>) { (watch_behavior<B>(), ...); }(behaviors{});
+    }
+    template <class B>
+    void watch_behavior() noexcept {
+        auto watch = [&](const auto& q) { memory_.watch(q); };
+        expr::for_each_wasever(B::postcondition.expression, watch);
+        boost::hana::for_each(B::exceptions, [&](const auto& e) { expr::for_each_wasever(e.expression, watch); });
+        [&]<class... I>(type_list<I...>) {
+            (boost::hana::for_each(children_of<I>(),
+                                   [&](const auto& c) { expr::for_each_wasever(c.precondition.expression, watch); }),
+             ...);
+        }(typename B::implementations{});
+    }
+
+    std::optional<Body> owned_body_;
+    Body* body_;
+    Observer observer_{};
+    memory_type memory_{};
+    typename selectors_of<behaviors>::type selectors_;
+    behavior_instance<Root> root_{};
+    seconds now_ = 0;
+    bool ticked_ = false;
+    bool started_before_first_tick_ = false;
+    std::uint32_t next_id_ = 1;
+    std::uint64_t ticks_ = 0;
+    std::uint64_t time_regressions_ = 0;
+};
+
+}  // namespace borg

@@ -1,0 +1,221 @@
+// borg/graph.hpp - the behavior graph as types: which children each
+// implementation has, which behaviors a root reaches, and the build errors
+// of a graph that cannot run (a missing implementation type, a behavior
+// that contains itself, a child a condition names but an implementation lacks).
+#pragma once
+
+#include <cstddef>
+#include <string_view>
+#include <type_traits>
+
+#include <boost/hana/tuple.hpp>
+#include <boost/hana/unpack.hpp>
+
+#include "borg/behavior_declaration.hpp"
+#include "borg/expr/wasever_nodes.hpp"
+#include "borg/fixed_string.hpp"
+#include "borg/type_list.hpp"
+
+namespace borg {
+
+namespace detail {
+
+template <class T, class = void>
+struct is_complete : std::false_type {};
+template <class T>
+struct is_complete<T, std::void_t<decltype(sizeof(T))>> : std::true_type {};
+
+template <class T>
+inline constexpr bool dependent_false_v = false;
+
+inline constexpr boost::hana::tuple<> no_children{};
+
+}  // namespace detail
+
+/// Fails the build when the C++ type of an implementation listed in
+/// behaviors.config is not defined. The template argument names the
+/// implementation's declaration (e.g. robot::goto_location_direct_declaration).
+template <class ImplementationDeclaration>
+struct implementation_type_is_defined {
+    static_assert(detail::is_complete<typename ImplementationDeclaration::type>::value,
+                  "borg graph: an implementation listed in behaviors.config has no C++ type; define the struct "
+                  "named like the implementation (see the declaration in this error's template arguments)");
+    static constexpr bool value = true;
+};
+
+template <class I>
+concept implementation_with_cpp_children = requires { I::type::children; };
+
+/// The child declarations of implementation declaration I: from
+/// behaviors.config, or from the C++ type's `static constexpr auto children`.
+template <class I>
+constexpr const auto& children_of() noexcept {
+    static_assert(implementation_type_is_defined<I>::value);
+    if constexpr (I::children_declared) {
+        static_assert(!implementation_with_cpp_children<I>,
+                      "borg graph: an implementation's children are declared both in behaviors.config and in "
+                      "its C++ type; keep one");
+        return I::children;
+    } else if constexpr (implementation_with_cpp_children<I>) {
+        return I::type::children;
+    } else {
+        return detail::no_children;
+    }
+}
+
+template <class I>
+using children_tuple_t = std::remove_cvref_t<decltype(children_of<I>())>;
+
+namespace detail {
+template <class Tuple>
+struct child_behaviors;
+template <class... C>
+struct child_behaviors<boost::hana::tuple<C...>> {
+    using type = type_list<typename C::behavior...>;
+};
+}  // namespace detail
+
+/// The behaviors of I's children, in declared order.
+template <class I>
+using child_behaviors_t = typename detail::child_behaviors<children_tuple_t<I>>::type;
+
+/// The number of children of I.
+template <class I>
+inline constexpr std::size_t child_count_v = child_behaviors_t<I>::size;
+
+inline constexpr std::size_t no_such_child = static_cast<std::size_t>(-1);
+
+/// The index of I's child named Name, or no_such_child.
+template <class I, fixed_string Name>
+constexpr std::size_t child_index() noexcept {
+    return boost::hana::unpack(children_of<I>(), [](const auto&... c) {
+        std::size_t i = 0, found = no_such_child;
+        ((found = (found == no_such_child && c.name == Name.view()) ? i : found, ++i), ...);
+        return found;
+    });
+}
+
+/// Fails the build when a condition of Behavior names child Name that
+/// implementation I lacks. The template arguments name all three.
+template <class Behavior, class I, fixed_string Name>
+struct implementation_has_child {
+    static_assert(child_index<I, Name>() != no_such_child,
+                  "borg graph: a condition names a child that this implementation does not have (the template "
+                  "arguments name the behavior, the implementation and the child)");
+    static constexpr bool value = true;
+};
+
+// ---------------------------------------------------------------- containment
+
+/// Instantiated only when a behavior contains itself: the template
+/// arguments are the behavior, the implementation whose child starts it
+/// again, and the behaviors on the way.
+template <class Behavior, class Implementation, class... Path>
+struct behavior_contains_itself {
+    static_assert(detail::dependent_false_v<Behavior>,
+                  "borg graph: a behavior contains itself, directly or through its children (the template "
+                  "arguments name the behavior, the implementation, then the path)");
+    static constexpr bool value = false;
+};
+
+namespace detail {
+template <class B, class... Path>
+struct containment_check {
+    template <class I, class C>
+    static constexpr bool child_ok() {
+        if constexpr (std::is_same_v<C, B> || (std::is_same_v<C, Path> || ...))
+            return behavior_contains_itself<C, I, Path..., B>::value;
+        else
+            return containment_check<C, Path..., B>::value;
+    }
+    template <class I>
+    static constexpr bool implementation_ok() {
+        return []<class... C>(type_list<C...>) { return (child_ok<I, C>() && ...); }(child_behaviors_t<I>{});
+    }
+    static constexpr bool value =
+        []<class... I>(type_list<I...>) { return (implementation_ok<I>() && ...); }(typename B::implementations{});
+};
+}  // namespace detail
+
+/// True, or a build error naming the cycle.
+template <class Root>
+inline constexpr bool graph_is_acyclic_v = detail::containment_check<Root>::value;
+
+// ---------------------------------------------------------------- reach
+
+namespace detail {
+template <class Seen, class Todo>
+struct reach_all;
+template <class Seen>
+struct reach_all<Seen, type_list<>> {
+    using type = Seen;
+};
+template <class Impls>
+struct all_children;
+template <class... I>
+struct all_children<type_list<I...>> {
+    using type = expr::concat_t<child_behaviors_t<I>...>;
+};
+template <bool AlreadySeen, class Seen, class B, class Rest>
+struct reach_step;
+template <class Seen, class B, class Rest>
+struct reach_step<true, Seen, B, Rest> {
+    using type = typename reach_all<Seen, Rest>::type;
+};
+template <class Seen, class B, class... Rest>
+struct reach_step<false, Seen, B, type_list<Rest...>> {
+    using type = typename reach_all<list_union_t<Seen, type_list<B>>,
+                                    expr::concat_t<typename all_children<typename B::implementations>::type,
+                                                   type_list<Rest...>>>::type;
+};
+template <class Seen, class B, class... Rest>
+struct reach_all<Seen, type_list<B, Rest...>> {
+    using type = typename reach_step<list_contains_v<Seen, B>, Seen, B, type_list<Rest...>>::type;
+};
+}  // namespace detail
+
+/// Root and every behavior below it, each once (root first).
+template <class Root>
+using behaviors_in_graph_t = typename detail::reach_all<type_list<>, type_list<Root>>::type;
+
+// ---------------------------------------------------------------- latches
+
+namespace detail {
+template <class Tuple>
+struct precondition_wasever;
+template <class... C>
+struct precondition_wasever<boost::hana::tuple<C...>> {
+    using type = expr::concat_t<expr::wasever_nodes_t<decltype(std::declval<C>().precondition.expression)>...>;
+};
+template <class Impls>
+struct implementations_wasever;
+template <class... I>
+struct implementations_wasever<type_list<I...>> {
+    using type = expr::concat_t<typename precondition_wasever<children_tuple_t<I>>::type...>;
+};
+template <class Tuple>
+struct exceptions_wasever;
+template <class... E>
+struct exceptions_wasever<boost::hana::tuple<E...>> {
+    using type = expr::concat_t<expr::wasever_nodes_t<typename E::expression_type>...>;
+};
+template <class B>
+struct behavior_wasever {
+    using type = expr::concat_t<expr::wasever_nodes_t<typename decltype(B::postcondition)::expression_type>,
+                                typename exceptions_wasever<std::remove_cvref_t<decltype(B::exceptions)>>::type,
+                                typename implementations_wasever<typename B::implementations>::type>;
+};
+template <class Behaviors>
+struct graph_wasever;
+template <class... B>
+struct graph_wasever<type_list<B...>> {
+    using type = expr::concat_t<typename behavior_wasever<B>::type...>;
+};
+}  // namespace detail
+
+/// The types of every m.wasever query of the graph below Root, once per
+/// query object: the Watched list of its memory.
+template <class Root>
+using watched_queries_t = typename detail::graph_wasever<behaviors_in_graph_t<Root>>::type;
+
+}  // namespace borg

@@ -1,0 +1,317 @@
+// borg/memory.hpp - typed facts with time stamps, queried by conditions.
+//
+//   borg::memory<robot::memory_schema> m;
+//   m.write<robot::keys::cup_holding>(true, now);      // or m.write<"cup.holding">(true, now)
+//   m.value<robot::keys::cup_holding>();               // std::optional<bool>
+//   m.holds(borg::isnow(robot::mem::cup_holding == true));
+//
+// - A write stores the value and its time stamp. Writing a value of the
+//   wrong type does not compile; a NaN into a float key, a text longer than
+//   a string key's capacity or an integer out of range is refused: the
+//   write returns the reason, the old value stays, refused_writes() counts.
+// - `m.isnow(e)` holds when e holds on the latest values and every key it
+//   reads was written within its freshness: now - stamp <= Key::freshness,
+//   where now is the time of the last tick (set_now).
+// - `m.wasever(e)` is a latch: after each write to a key that e reads, e is
+//   evaluated on the latest values and, if true, the latch stays set. A
+//   memory keeps latches for the queries it watches (the executive watches
+//   every m.wasever of its behavior graph); Watched lists their types.
+// - A key never written is unknown: comparisons with it are false.
+// Nothing here allocates; the storage is one object of known size.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <tuple>
+#include <type_traits>
+
+#include "borg/expr/queries.hpp"
+#include "borg/expr/reads_parameter.hpp"
+#include "borg/memory_schema.hpp"
+#include "borg/time.hpp"
+#include "borg/type_list.hpp"
+
+namespace borg {
+
+/// What a write did.
+enum class write_status {
+    ok,
+    refused_nan,           // a NaN into a float key
+    refused_too_long,      // a text longer than the key's capacity
+    refused_out_of_range,  // an integer that does not fit the key
+};
+
+[[nodiscard]] constexpr std::string_view to_string(write_status s) noexcept {
+    switch (s) {
+        case write_status::ok: return "ok";
+        case write_status::refused_nan: return "refused: NaN";
+        case write_status::refused_too_long: return "refused: text longer than the key's capacity";
+        case write_status::refused_out_of_range: return "refused: integer out of range";
+    }
+    return "?";
+}
+
+namespace detail {
+
+/// Whether a value of type V may be written to a key of type T.
+template <class T, class V>
+inline constexpr bool writable_as_v = [] {
+    using U = std::remove_cvref_t<V>;
+    if constexpr (std::is_same_v<T, bool>) return std::is_same_v<U, bool>;
+    else if constexpr (std::is_same_v<T, std::int64_t>) return expr::integer_value<U>;
+    else if constexpr (std::is_same_v<T, double>) return expr::number_value<U>;
+    else if constexpr (is_borg_string_v<T>) return expr::string_value<U> && !std::is_enum_v<U>;
+    else if constexpr (std::is_enum_v<T>) return std::is_same_v<U, T>;
+    else return false;
+}();
+
+template <class List, class T>
+struct count_in;
+template <class... Ts, class T>
+struct count_in<type_list<Ts...>, T> : std::integral_constant<std::size_t, (std::size_t{std::is_same_v<Ts, T>} + ... + 0)> {};
+
+template <class Q, std::size_t N>
+struct latch_group {
+    using query_type = Q;
+    std::array<const Q*, N> queries{};
+    std::array<bool, N> latched{};
+    std::size_t watched = 0;
+};
+
+template <class Watched, class Distinct>
+struct latch_groups;
+template <class Watched, class... Q>
+struct latch_groups<Watched, type_list<Q...>> {
+    using type = std::tuple<latch_group<Q, count_in<Watched, Q>::value>...>;
+};
+
+template <class T>
+struct is_wasever_query : std::false_type {};
+template <class E>
+struct is_wasever_query<expr::wasever_query<E>> : std::true_type {};
+
+template <class Key>
+struct key_slot {
+    typename Key::type value{};
+    seconds written_at = never;
+    bool written = false;
+};
+
+template <class Keys>
+struct key_slots;
+template <class... Keys>
+struct key_slots<type_list<Keys...>> {
+    using type = std::tuple<key_slot<Keys>...>;
+};
+
+}  // namespace detail
+
+/// The memory of a robot over Schema (the generated memory_schema).
+/// Watched: the types of the m.wasever queries it keeps latches for, a type
+/// appearing once per query (borg::watched_queries_t computes it for a graph).
+template <memory_schema Schema, class Watched = type_list<>>
+class memory {
+public:
+    using schema = Schema;
+    using keys = typename Schema::keys;
+
+    constexpr memory() noexcept = default;
+
+    // ------------------------------------------------------------ writing
+
+    /// Writes `v` to Key at time `at` (by default the time of the last tick).
+    template <class Key, class V>
+    constexpr write_status write(const V& v, seconds at) noexcept {
+        static_assert(list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+        using T = typename Key::type;
+        static_assert(detail::writable_as_v<T, V>,
+                      "borg memory: the value written has the wrong type for this key (bool keys take bool, "
+                      "int keys integers, float keys numbers, string keys text, enumeration keys that enumeration)");
+        auto& slot = std::get<detail::key_slot<Key>>(slots_);
+        if constexpr (std::is_same_v<T, double>) {
+            if (std::isnan(static_cast<double>(v))) return refuse(write_status::refused_nan);
+            slot.value = static_cast<double>(v);
+        } else if constexpr (std::is_same_v<T, std::int64_t>) {
+            using U = std::remove_cvref_t<V>;
+            if constexpr (std::is_unsigned_v<U> && sizeof(U) >= sizeof(std::int64_t)) {
+                if (v > static_cast<U>(INT64_MAX)) return refuse(write_status::refused_out_of_range);
+            }
+            slot.value = static_cast<std::int64_t>(v);
+        } else if constexpr (is_borg_string_v<T>) {
+            if (!slot.value.assign(std::string_view{v})) return refuse(write_status::refused_too_long);
+        } else {
+            slot.value = v;
+        }
+        slot.written_at = at;
+        slot.written = true;
+        update_latches<Key>();
+        return write_status::ok;
+    }
+
+    template <class Key, class V>
+    constexpr write_status write(const V& v) noexcept {
+        return write<Key>(v, now_);
+    }
+
+    /// Writes by the key's name as declared: write<"cup.holding">(true, now).
+    template <fixed_string Name, class V>
+    constexpr write_status write(const V& v, seconds at) noexcept {
+        return write<key_named_t<Schema, Name>>(v, at);
+    }
+    template <fixed_string Name, class V>
+    constexpr write_status write(const V& v) noexcept {
+        return write<key_named_t<Schema, Name>>(v, now_);
+    }
+
+    // ------------------------------------------------------------ reading
+
+    /// The latest value of Key, or nothing if it was never written.
+    template <class Key>
+    [[nodiscard]] constexpr std::optional<typename Key::type> value() const noexcept {
+        const auto& slot = std::get<detail::key_slot<Key>>(slots_);
+        if (!slot.written) return std::nullopt;
+        return slot.value;
+    }
+    template <fixed_string Name>
+    [[nodiscard]] constexpr auto value() const noexcept {
+        return value<key_named_t<Schema, Name>>();
+    }
+
+    /// When Key was last written (borg::never if it was not).
+    template <class Key>
+    [[nodiscard]] constexpr seconds written_at() const noexcept {
+        return std::get<detail::key_slot<Key>>(slots_).written_at;
+    }
+
+    /// True when `condition` holds on this memory. It may read memory keys
+    /// and use m.isnow / m.wasever; parameters and child statuses need a
+    /// behavior and are evaluated by the executive.
+    template <expr::condition_node E>
+    [[nodiscard]] constexpr bool holds(const E& condition) const noexcept {
+        static_assert(expr::boolean_condition<E>, "borg memory: holds() needs a bool condition");
+        static_assert(!expr::reads_child_status_v<E>,
+                      "borg memory: a child's status is evaluated by the executive, not by the memory");
+        const auto v = condition.eval(*this);
+        return v.known && v.value;
+    }
+
+    // ------------------------------------------------------------ time
+
+    /// The time conditions are evaluated at (the executive sets it each tick).
+    constexpr void set_now(seconds now) noexcept { now_ = now; }
+    [[nodiscard]] constexpr seconds now() const noexcept { return now_; }
+
+    // ------------------------------------------------------------ reports
+
+    /// How many writes were refused since construction.
+    [[nodiscard]] constexpr std::size_t refused_writes() const noexcept { return refused_; }
+    /// Why the last refused write was refused (ok if none was).
+    [[nodiscard]] constexpr write_status last_refusal() const noexcept { return last_refusal_; }
+    /// How many times a wasever query was evaluated that this memory does not watch (it counted as false).
+    [[nodiscard]] constexpr std::size_t unwatched_queries() const noexcept { return unwatched_; }
+
+    // ------------------------------------------------------------ latches
+
+    /// Keeps a latch for `query` (its address identifies it). False if no
+    /// room is left for queries of its type. The latch starts as the query
+    /// holds now.
+    template <class Q>
+    constexpr bool watch(const Q& query) noexcept {
+        static_assert(detail::is_wasever_query<Q>::value, "borg memory: watch() takes an m.wasever query");
+        static_assert(!expr::reads_parameter_v<Q>,
+                      "borg memory: m.wasever(...) cannot read a parameter (self.<name>): its latch is kept by the "
+                      "memory for all instances alike; compare the parameter outside m.wasever");
+        if constexpr (!list_contains_v<distinct_watched, Q>) {
+            static_assert(list_contains_v<distinct_watched, Q>,
+                          "borg memory: this memory has no latch for queries of this type; list the query's "
+                          "type in the memory's Watched list");
+            return false;
+        } else {
+            auto& group = std::get<group_index<Q>()>(latches_);
+            for (std::size_t i = 0; i != group.watched; ++i)
+                if (group.queries[i] == &query) return true;
+            if (group.watched == group.queries.size()) return false;
+            group.queries[group.watched] = &query;
+            group.latched[group.watched] = query.holds_now(*this);
+            ++group.watched;
+            return true;
+        }
+    }
+
+    // ------------------------------------------------------------ evaluation environment
+    // What conditions call (see borg/expr/node.hpp).
+
+    template <class Key>
+    [[nodiscard]] constexpr expr::maybe<expr::condition_value_t<typename Key::type>> read() const noexcept {
+        using V = expr::condition_value_t<typename Key::type>;
+        const auto& slot = std::get<detail::key_slot<Key>>(slots_);
+        if (!slot.written) return {};
+        return expr::known(static_cast<V>(slot.value));
+    }
+
+    template <class Key>
+    [[nodiscard]] constexpr bool fresh() const noexcept {
+        const auto& slot = std::get<detail::key_slot<Key>>(slots_);
+        return slot.written && now_ - slot.written_at <= Key::freshness;
+    }
+
+    template <class Q>
+    [[nodiscard]] constexpr bool wasever(const Q& query) const noexcept {
+        if constexpr (list_contains_v<distinct_watched, Q>) {
+            const auto& group = std::get<group_index<Q>()>(latches_);
+            for (std::size_t i = 0; i != group.watched; ++i)
+                if (group.queries[i] == &query) return group.latched[i];
+        }
+        ++unwatched_;
+        return false;
+    }
+
+private:
+    using distinct_watched = list_union_t<Watched>;
+    using latch_tuple = typename detail::latch_groups<Watched, distinct_watched>::type;
+
+    template <class Q>
+    static constexpr std::size_t group_index() noexcept {
+        return []<class... D>(type_list<D...>) {
+            std::size_t i = 0, found = 0;
+            ((std::is_same_v<D, Q> ? (found = i, ++i) : ++i), ...);
+            return found;
+        }(distinct_watched{});
+    }
+
+    template <class Key>
+    constexpr void update_latches() noexcept {
+        std::apply(
+            [this](auto&... group) {
+                (
+                    [&](auto& g) {
+                        using Q = typename std::remove_reference_t<decltype(g)>::query_type;
+                        if constexpr (list_contains_v<expr::keys_read_t<Q>, Key>) {
+                            for (std::size_t i = 0; i != g.watched; ++i)
+                                if (!g.latched[i] && g.queries[i]->holds_now(*this)) g.latched[i] = true;
+                        }
+                    }(group),
+                    ...);
+            },
+            latches_);
+    }
+
+    constexpr write_status refuse(write_status why) noexcept {
+        ++refused_;
+        last_refusal_ = why;
+        return why;
+    }
+
+    typename detail::key_slots<keys>::type slots_{};
+    latch_tuple latches_{};
+    seconds now_ = 0;
+    std::size_t refused_ = 0;
+    write_status last_refusal_ = write_status::ok;
+    mutable std::size_t unwatched_ = 0;
+};
+
+}  // namespace borg

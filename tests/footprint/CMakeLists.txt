@@ -1,0 +1,19 @@
+# What the runtime costs: no allocation on the tick, and it builds for
+# firmware-like targets (no exceptions, no RTTI).
+
+borg_add_doctest(test_no_allocation SOURCES test_no_allocation.cpp LABELS runtime)
+borg_generate(TARGET test_no_allocation CONFIG ${PROJECT_SOURCE_DIR}/config/behaviors.config NAMESPACE robot)
+target_include_directories(test_no_allocation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+if(BORG_SANITIZE)
+  # The sanitizers' runtimes own malloc; counting through --wrap is left to the plain builds.
+  set_tests_properties(test_no_allocation PROPERTIES DISABLED TRUE)
+else()
+  target_link_options(test_no_allocation PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+endif()
+
+add_executable(test_no_exceptions no_exceptions.cpp)
+borg_generate(TARGET test_no_exceptions CONFIG ${PROJECT_SOURCE_DIR}/config/behaviors.config NAMESPACE robot)
+target_include_directories(test_no_exceptions PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_options(test_no_exceptions PRIVATE ${BORG_WARNINGS} -fno-exceptions -fno-rtti)
+add_test(NAME test_no_exceptions COMMAND test_no_exceptions)
+set_tests_properties(test_no_exceptions PROPERTIES LABELS runtime)
