@@ -1,0 +1,2 @@
+// Makes borg-gen run for the compile-fail cases, and checks the header alone compiles.
+#include "behaviors.hpp"

@@ -1,0 +1,17 @@
+// An implementation listed in behaviors.config with no C++ type.
+#include "implementations.hpp"
+
+#ifndef BORG_EXPECT_FAILURE
+struct gcf::needs_child_with {
+    static constexpr auto children = borg::children(borg::declare_child<gcf::leaf>("helper", {}, borg::always));
+};
+#endif
+struct gcf::needs_child_without {
+    static constexpr auto children = borg::children(borg::declare_child<gcf::leaf>("helper", {}, borg::always));
+};
+
+int main() {
+    borg::executive<gcf::needs_child> exec;
+    exec.start();
+    exec.tick(0);
+}
