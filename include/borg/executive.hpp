@@ -28,6 +28,7 @@
 #include "borg/instance.hpp"
 #include "borg/memory.hpp"
 #include "borg/select.hpp"
+#include "borg/select/persistence.hpp"
 #include "borg/trace.hpp"
 
 namespace borg {
@@ -165,6 +166,34 @@ public:
     }
 
     [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
+
+    /// Calls f(behavior_name, implementation_names, selector) for each behavior of the graph.
+    template <class F>
+    void for_each_selector(F&& f) {
+        [&]<class... B>(type_list<B...>) {
+            (f(B::name, behavior_instance<B>::implementation_names(), selector<B>()), ...);
+        }(behaviors{});
+    }
+    template <class F>
+    void for_each_selector(F&& f) const {
+        [&]<class... B>(type_list<B...>) {
+            (f(B::name, behavior_instance<B>::implementation_names(),
+               std::get<index_in_graph<B>()>(selectors_)),
+             ...);
+        }(behaviors{});
+    }
+
+    /// Saves every selector's stats through `storage` (see borg/select/persistence.hpp;
+    /// borg::save(exec, path) in borg/select/file_storage.hpp writes a file).
+    template <select::stats_writer Storage>
+    bool save_stats(Storage& storage) const noexcept {
+        return select::save_stats(*this, storage);
+    }
+    /// Loads stats through `storage`, merged by behavior and implementation name.
+    template <select::stats_reader Storage>
+    select::load_report load_stats(Storage& storage, std::string_view where = "stats") noexcept {
+        return select::load_stats(*this, storage, where);
+    }
 
     template <class B>
     constexpr void report(trace_event::kind_t kind, const behavior_instance<B>& instance,

@@ -146,23 +146,9 @@ public:
     /// Chooses an implementation with B's selector and runs it.
     template <class RT>
     void start(RT& rt) {
-        const std::size_t choice = rt.template selector<Behavior>().choose();
-        if (choice >= implementation_count) {
-            rt.report(trace_event::selection_refused, *this, "the selector chose no implementation");
-            return;
-        }
-        implementation_ = choice;
-        status_ = status::running;
-        failed_ = false;
-        reasons_.clear();
-        started_at_ = rt.now();
-        emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
-        rt.report(trace_event::start, *this, {});
-        with_implementation([&](auto& st) {
-            using I = typename std::remove_reference_t<decltype(st)>::declaration;
-            implementation_context<Behavior, I, RT> ctx{*this, st, rt};
-            if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
-        });
+        tried_ = 0;
+        retries_left_ = Behavior::retry_next;
+        start_attempt(rt, {});
     }
 
     /// Stops this instance, its running children first. A stop with the
@@ -223,6 +209,46 @@ public:
     }
 
 private:
+    /// One attempt: an implementation not tried yet in this start.
+    template <class RT>
+    void start_attempt(RT& rt, std::string_view why) {
+        const std::size_t choice = rt.template selector<Behavior>().choose(tried_);
+        if (choice >= implementation_count) {
+            rt.report(trace_event::selection_refused, *this, "the selector chose no implementation");
+            return;
+        }
+        implementation_ = choice;
+        tried_ |= std::uint64_t{1} << choice;
+        status_ = status::running;
+        failed_ = false;
+        reasons_.clear();
+        started_at_ = rt.now();
+        emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
+        rt.report(trace_event::start, *this, why);
+        with_implementation([&](auto& st) {
+            using I = typename std::remove_reference_t<decltype(st)>::declaration;
+            implementation_context<Behavior, I, RT> ctx{*this, st, rt};
+            if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
+        });
+    }
+
+    /// retry_next: after a failure, the next best implementation not tried
+    /// in this start replaces the failed one. True if one did.
+    template <class RT>
+    bool retry_after_failure(RT& rt) {
+        if (retries_left_ == 0 || (tried_ | ~all_implementations) == ~std::uint64_t{0}) return false;
+        --retries_left_;
+        stop_children(rt, "its parent tries another implementation");
+        rt.template selector<Behavior>().record(implementation_, {false, rt.now() - started_at_});
+        rt.report(trace_event::stop, *this, "failed; trying the next implementation");
+        state_.template emplace<0>();
+        start_attempt(rt, "retry after a failure");
+        return status_ == status::running;
+    }
+
+    static constexpr std::uint64_t all_implementations =
+        implementation_count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << implementation_count) - 1;
+
     template <class RT, class I>
     void tick_running(RT& rt, implementation_state<I>& st) {
         using memory_type = std::remove_cvref_t<decltype(rt.memory())>;
@@ -248,6 +274,7 @@ private:
             stop(rt, "exception");
             return;
         }
+        if (failed_ && retry_after_failure(rt)) return;
         // 4. children, in declared order
         tick_children(rt, st, env, std::make_index_sequence<child_count_v<I>>{});
         // 5. update
@@ -333,6 +360,8 @@ private:
     bool stop_on_exception_ = false;
     std::uint32_t id_ = 0;
     std::size_t implementation_ = none;
+    std::uint64_t tried_ = 0;          // implementations tried in this start (bit i)
+    unsigned retries_left_ = 0;
     seconds started_at_ = 0;
     std::string_view name_ = Behavior::name;
     params_type params_{};

@@ -1,7 +1,10 @@
 // borg/select.hpp - the selector of each behavior, as behaviors.config names it.
 //
-// A selector has `std::size_t choose()` (the index of the implementation to
-// start) and `void record(std::size_t implementation, const outcome&)`.
+// Every start of a behavior picks one implementation through its selector;
+// the executive reports each run's outcome: finished without the failed flag
+// is a success, stopped with the flag a failure, stopped by the parent
+// before either teaches nothing. See borg/select/policies.hpp for the
+// policies and borg/select/persistence.hpp for saving what was learned.
 #pragma once
 
 #include <cstddef>
@@ -9,33 +12,51 @@
 #include <type_traits>
 
 #include "borg/behavior_declaration.hpp"
-#include "borg/select/fixed.hpp"
-#include "borg/select/interval_estimation.hpp"
 #include "borg/select/outcome.hpp"
-#include "borg/select/round_robin.hpp"
+#include "borg/select/policies.hpp"
+#include "borg/select/selector.hpp"
 
 namespace borg {
 
 namespace detail {
 template <selector_kind Kind>
-inline constexpr bool selector_available_v = Kind == selector_kind::interval_estimation ||
-                                             Kind == selector_kind::round_robin || Kind == selector_kind::fixed;
+struct policy_of;
+template <>
+struct policy_of<selector_kind::interval_estimation> {
+    using type = select::interval_estimation;
+};
+template <>
+struct policy_of<selector_kind::ucb1> {
+    using type = select::ucb1;
+};
+template <>
+struct policy_of<selector_kind::thompson> {
+    using type = select::thompson;
+};
+template <>
+struct policy_of<selector_kind::epsilon_greedy> {
+    using type = select::epsilon_greedy;
+};
+template <>
+struct policy_of<selector_kind::round_robin> {
+    using type = select::round_robin;
+};
+template <>
+struct policy_of<selector_kind::fixed> {
+    using type = select::fixed;
+};
 }  // namespace detail
 
-/// The selector type of behavior B.
-template <class Behavior, std::size_t N = Behavior::implementations::size>
+/// The policy type of a selector kind.
+template <selector_kind Kind>
+using policy_of_t = typename detail::policy_of<Kind>::type;
+
+/// The selector of behavior B.
+template <class Behavior>
 struct selector_of {
-    static_assert(detail::selector_available_v<Behavior::selector>,
-                  "borg select: this selector is not available in this version of borg; use selector = "
-                  "\"interval_estimation\", \"round_robin\" or \"fixed\" in behaviors.config");
-    using type = std::conditional_t<
-        Behavior::selector == selector_kind::fixed, select::fixed<N>,
-        std::conditional_t<Behavior::selector == selector_kind::round_robin, select::round_robin<N>,
-                           select::interval_estimation<N>>>;
-    /// A new selector for Behavior (seeded by `seed` where it draws random numbers).
+    using type = select::selector<policy_of_t<Behavior::selector>, Behavior::implementations::size>;
     static type make(std::uint64_t seed) noexcept {
-        if constexpr (std::is_same_v<type, select::interval_estimation<N>>) return type{Behavior::timeout, seed};
-        else return type{};
+        return type{select::selector_settings{Behavior::reward, Behavior::timeout}, seed};
     }
 };
 

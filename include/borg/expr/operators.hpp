@@ -9,10 +9,13 @@
 //   +  -  *  /     number with number: integer if both are, else float
 //   unary -        number
 //   and or not     bool
-// Unknown values (a memory key never written, integer overflow, division
-// by zero) make a comparison false and count as false in `and or not`.
+// An integer and a float compare by value, exactly (the integer is not
+// rounded to double first). Unknown values (a memory key never written,
+// integer overflow, division by zero) make a comparison false and count as
+// false in `and or not`.
 #pragma once
 
+#include <compare>
 #include <cstdint>
 #include <string_view>
 #include <type_traits>
@@ -94,10 +97,34 @@ constexpr double as_double(T v) noexcept {
     return static_cast<double>(v);
 }
 
+/// An integer against a float, exactly: converting the integer to double
+/// would round it (2^53 + 1 would equal 2^53 as a float). NaN is unordered.
+constexpr std::partial_ordering compare_int_float(std::int64_t i, double d) noexcept {
+    if (!(d == d)) return std::partial_ordering::unordered;
+    constexpr double two_to_63 = 9223372036854775808.0;
+    if (d >= two_to_63) return std::partial_ordering::less;
+    if (d < -two_to_63) return std::partial_ordering::greater;
+    const auto whole = static_cast<std::int64_t>(d);  // exact: |d| < 2^63, toward zero
+    if (i != whole) return i <=> whole;
+    return 0.0 <=> (d - static_cast<double>(whole));  // the fraction, exact
+}
+
+template <class Op>
+constexpr bool apply_ordering(std::partial_ordering c) noexcept {
+    if constexpr (std::is_same_v<Op, op_equal>) return c == 0;
+    else if constexpr (std::is_same_v<Op, op_not_equal>) return c != 0;
+    else if constexpr (std::is_same_v<Op, op_less>) return c < 0;
+    else if constexpr (std::is_same_v<Op, op_less_equal>) return c <= 0;
+    else if constexpr (std::is_same_v<Op, op_greater>) return c > 0;
+    else return c >= 0;
+}
+
 template <class Op, class L, class R>
 constexpr bool compare(L a, R b) noexcept {
-    if constexpr (number_type<L> && number_type<R> && !std::is_same_v<L, R>) {
-        return compare<Op>(as_double(a), as_double(b));
+    if constexpr (std::is_same_v<L, std::int64_t> && std::is_same_v<R, double>) {
+        return apply_ordering<Op>(compare_int_float(a, b));
+    } else if constexpr (std::is_same_v<L, double> && std::is_same_v<R, std::int64_t>) {
+        return apply_ordering<Op>(0 <=> compare_int_float(b, a));
     } else if constexpr (std::is_same_v<Op, op_equal>) {
         return a == b;
     } else if constexpr (std::is_same_v<Op, op_not_equal>) {

@@ -83,18 +83,34 @@ struct wasever_query {
     }
 };
 
+/// The message for m.isnow(x) / m.wasever(x) around a plain C++ value
+/// (`isnow(true)`), which is no condition and so reads no memory key.
+template <class E>
+constexpr void check_memory_query_operand() noexcept {
+    static_assert(condition_node<E>,
+                  "borg condition: m.isnow(...) / m.wasever(...) around a plain C++ value, which "
+                  "reads no memory key; put a condition on a memory key inside, e.g. "
+                  "isnow(mem::cup_holding == true)");
+}
+
 /// `borg::isnow(mem::cup_holding == true)`
-template <condition_node E>
+template <class E>
 constexpr auto isnow(const E& e) noexcept {
-    check_memory_query<isnow_query<E>, E>();
-    return isnow_query<E>{e};
+    check_memory_query_operand<E>();
+    if constexpr (condition_node<E>) {
+        check_memory_query<isnow_query<E>, E>();
+        return isnow_query<E>{e};
+    }
 }
 
 /// `borg::wasever(mem::cup_holding == true)`
-template <condition_node E>
+template <class E>
 constexpr auto wasever(const E& e) noexcept {
-    check_memory_query<wasever_query<E>, E>();
-    return wasever_query<E>{e};
+    check_memory_query_operand<E>();
+    if constexpr (condition_node<E>) {
+        check_memory_query<wasever_query<E>, E>();
+        return wasever_query<E>{e};
+    }
 }
 
 }  // namespace borg::expr

@@ -61,10 +61,16 @@ struct parameter<Name, Member> {
 
     template <class Env>
     constexpr maybe<value_type> eval(const Env& env) const noexcept {
-        static_assert(std::is_same_v<std::remove_cvref_t<decltype(env.params())>, Params>,
+        constexpr bool own_params = std::is_same_v<std::remove_cvref_t<decltype(env.params())>, Params>;
+        static_assert(own_params,
                       "borg condition: 'self.<parameter>' is evaluated for a behavior whose "
                       "parameter struct is not the one the parameter belongs to");
-        return known(static_cast<value_type>(env.params().*Member));
+        static_assert(!std::is_same_v<value_type, std::string_view> ||
+                          std::is_lvalue_reference_v<decltype(env.params())>,
+                      "borg condition: env.params() must return a reference to the parameter "
+                      "struct; a string parameter is read as a view into it");
+        if constexpr (own_params) return known(static_cast<value_type>(env.params().*Member));
+        else return {};
     }
 };
 

@@ -1,0 +1,12 @@
+// `&&` with a number on one side.
+#include "schema.hpp"
+
+using namespace cf;
+
+#ifdef BORG_EXPECT_FAILURE
+constexpr auto c = mem::count && mem::holding;
+#else
+constexpr auto c = (mem::count > 0) && mem::holding;
+#endif
+
+int main() { return c.lhs.is_condition_node ? 0 : 1; }

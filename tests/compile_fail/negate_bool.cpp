@@ -1,0 +1,12 @@
+// Unary `-` on a bool.
+#include "schema.hpp"
+
+using namespace cf;
+
+#ifdef BORG_EXPECT_FAILURE
+constexpr auto c = -mem::holding;
+#else
+constexpr auto c = -mem::count;
+#endif
+
+int main() { return c.operand.is_condition_node ? 0 : 1; }

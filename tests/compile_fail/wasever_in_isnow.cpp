@@ -1,0 +1,13 @@
+// m.wasever inside m.isnow.
+#include "schema.hpp"
+
+using namespace cf;
+using namespace borg::conditions;
+
+#ifdef BORG_EXPECT_FAILURE
+constexpr auto c = isnow(wasever(mem::holding));
+#else
+constexpr auto c = isnow(mem::holding) || wasever(mem::holding);
+#endif
+
+int main() { return c.lhs.is_condition_node ? 0 : 1; }
