@@ -1,6 +1,7 @@
 #include "checker.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <functional>
 #include <map>
@@ -41,9 +42,18 @@ std::optional<constant> typed_constant(const config& cfg, diagnostics& diag, con
             if (v.kind == raw_value::string) {
                 c.string_value = v.string_value;
                 if (c.string_value.size() > type.capacity) {
-                    diag.error(v.where, what + " is " + std::to_string(c.string_value.size()) +
-                                            " characters long, more than the string capacity of " +
-                                            std::to_string(type.capacity));
+                    // The capacity counts bytes; say so when they are not the characters.
+                    std::size_t characters = 0;
+                    for (char ch : c.string_value)
+                        if ((static_cast<unsigned char>(ch) & 0xC0) != 0x80) ++characters;
+                    const std::string length =
+                        characters == c.string_value.size()
+                            ? std::to_string(characters) + " characters long"
+                            : std::to_string(c.string_value.size()) + " bytes long in UTF-8 (" +
+                                  std::to_string(characters) + " characters)";
+                    diag.error(v.where, what + " is " + length + ", more than the string capacity of " +
+                                            std::to_string(type.capacity) +
+                                            (characters == c.string_value.size() ? "" : " bytes"));
                     return std::nullopt;
                 }
                 return c;
@@ -63,7 +73,10 @@ std::optional<constant> typed_constant(const config& cfg, diagnostics& diag, con
             }
             break;
     }
-    diag.error(v.where, what + " must be " + (type.base == base_type::enumeration ? "a member of " : "a ") +
+    diag.error(v.where, what + " must be " +
+                            (type.base == base_type::enumeration ? "a member of "
+                             : type.base == base_type::integer   ? "an "
+                                                                 : "a ") +
                             type_name(cfg, type));
     return std::nullopt;
 }
@@ -84,6 +97,8 @@ struct node_info {
     bool reads_child = false;
     bool has_query = false;
     std::size_t child_at = 0;  // offset of a child status, when reads_child
+    bool reads_param = false;
+    std::size_t param_at = 0;  // offset of a parameter, when reads_param
 };
 
 /// Where a condition is and what its names may refer to.
@@ -117,7 +132,8 @@ public:
         }
         if (info->type.base != base_type::boolean) {
             error(c_.tree.nodes[static_cast<std::size_t>(c_.tree.root)].begin,
-                  "a " + kind_word() + " must be true or false, but this condition is " + describe_type(*info));
+                  (kind_word().front() == 'e' ? "an " : "a ") + kind_word() +
+                      " must be true or false, but this condition is " + describe_type(*info));
             c_.valid = false;
         }
         if (failed_) c_.valid = false;
@@ -151,6 +167,7 @@ private:
         return c_.text.substr(n.begin, n.end - n.begin);
     }
     std::string describe_operand(int i, const node_info& info) {
+        if (info.is_string_literal) return "the string " + source_of(i);
         return describe_type(info) + " '" + source_of(i) + "'";
     }
 
@@ -231,7 +248,22 @@ private:
             error(n.begin, "'" + dotted + "' is not a memory query; use m.isnow(...) or m.wasever(...)");
             return std::nullopt;
         }
-        std::string hint = did_you_mean(dotted, memory_names());
+        std::string hint;
+        // An enumeration member without quotes: kitchen, or location.kitchen.
+        for (auto& e : cfg_.enumerations) {
+            if (!hint.empty() || segs.size() > 2 || (segs.size() == 2 && segs[0] != e.name)) continue;
+            for (std::size_t m = 0; m != e.members.size() && hint.empty(); ++m)
+                if (segs.back() == e.members[m] || segs.back() == e.cpp_members[m])
+                    hint = "; '" + e.members[m] + "' is a member of enumeration '" + e.name +
+                           "': write it in quotes, '" + e.members[m] + "'";
+        }
+        if (hint.empty()) hint = did_you_mean(dotted, memory_names());
+        if (hint.empty() && segs.size() == 1) {
+            std::string lower;
+            for (char ch : dotted) lower += static_cast<char>(std::tolower(static_cast<unsigned char>(ch)));
+            if (lower == "true" || lower == "false")
+                hint = std::string("; did you mean ") + (lower == "true" ? "'True'" : "'False'") + "?";
+        }
         if (hint.empty() && segs.size() == 1) {
             const auto params = param_names();
             if (std::find(params.begin(), params.end(), dotted) != params.end())
@@ -250,11 +282,15 @@ private:
             if (b->params[i].name == name) {
                 c_.node_refs[static_cast<std::size_t>(index)] = static_cast<int>(i);
                 c_.node_ref_kind[static_cast<std::size_t>(index)] = 1;
-                return node_info{b->params[i].type};
+                node_info info{b->params[i].type};
+                info.reads_param = true;
+                info.param_at = n.begin;
+                return info;
             }
         }
         const std::string owner = b ? b->name : "?";
-        std::string hint = did_you_mean(name, param_names());
+        const std::string near = nearest_name(name, param_names());
+        std::string hint = near.empty() ? std::string{} : "; did you mean 'self." + near + "'?";
         if (hint.empty() && b && b->params.empty())
             hint = "; behavior '" + owner + "' declares no parameters (params = { " + name + " = \"<type>\" })";
         else if (hint.empty())
@@ -337,6 +373,11 @@ private:
             error(node(n.lhs).begin, q + " needs a condition that is true or false, but this is " + describe_type(*inner));
             return std::nullopt;
         }
+        if (n.text == "wasever" && inner->reads_param) {
+            error(inner->param_at, "m.wasever(...) cannot read a parameter: its latch is kept by the memory for all "
+                                   "instances alike; compare the parameter outside m.wasever");
+            return std::nullopt;
+        }
         if (!inner->reads_memory) {
             error(n.begin, q + " reads no memory key: '" + source_of(n.lhs) +
                                "' does not depend on memory; write it without m." + n.text);
@@ -395,6 +436,8 @@ private:
         r.reads_child = a->reads_child || b->reads_child;
         r.child_at = a->reads_child ? a->child_at : b->child_at;
         r.has_query = a->has_query || b->has_query;
+        r.reads_param = a->reads_param || b->reads_param;
+        r.param_at = a->reads_param ? a->param_at : b->param_at;
         const std::string sym = op_symbol(o);
         if (o == op::logical_and || o == op::logical_or) {
             for (auto [i, info] : {std::pair{li, *a}, std::pair{ri, *b}}) {
@@ -458,14 +501,17 @@ void check_names(const config& cfg, diagnostics& diag) {
     auto claim = [&](const std::string& name, const std::string& what, position where) {
         auto [it, inserted] = taken.emplace(name, what);
         if (!inserted) diag.error(where, "the C++ name '" + name + "' of " + what + " clashes with " + it->second);
+        return inserted;
     };
+    // A name that clashes is reported once: the names made from it (x_params,
+    // x_declaration) are claimed only when it is free.
     for (auto& e : cfg.enumerations) claim(e.name, "enumeration '" + e.name + "'", e.where);
     for (auto& b : cfg.behaviors) {
-        claim(b.name, "behavior '" + b.name + "'", b.where);
-        claim(b.name + "_params", "the parameters of behavior '" + b.name + "'", b.where);
+        if (claim(b.name, "behavior '" + b.name + "'", b.where))
+            claim(b.name + "_params", "the parameters of behavior '" + b.name + "'", b.where);
         for (auto& i : b.implementations) {
-            claim(i.name, "implementation '" + i.name + "' of behavior '" + b.name + "'", i.where);
-            claim(i.name + "_declaration", "the declaration of implementation '" + i.name + "'", i.where);
+            if (claim(i.name, "implementation '" + i.name + "' of behavior '" + b.name + "'", i.where))
+                claim(i.name + "_declaration", "the declaration of implementation '" + i.name + "'", i.where);
         }
     }
 }

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cctype>
 #include <cerrno>
 #include <cmath>
@@ -75,7 +76,8 @@ private:
     token cur_;
     bool failed_ = false;
     syntax_error error_;
-    int depth_ = 0;
+    int depth_guard_level_ = 0;
+    std::vector<int> depth_;  // per node: the depth of its subtree
 
     void fail(std::size_t offset, std::string message) {
         if (failed_) return;
@@ -92,6 +94,10 @@ private:
         }
         const int root = parse_or();
         if (failed_) return;
+        if (cur_.kind == tok::name && cur_.text == "is") {
+            fail(cur_.begin, "'is' is not an operator; write '==' to compare (and '!=' for 'is not')");
+            return;
+        }
         if (cur_.kind != tok::end) {
             fail(cur_.begin, "unexpected " + describe(cur_) + " after the end of the condition");
             return;
@@ -175,7 +181,15 @@ private:
             return fail(pos_, "'&' is not an operator here; write 'and'");
         } else if (c == '|') {
             return fail(pos_, "'|' is not an operator here; write 'or'");
-        } else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) {
+        } else if (static_cast<unsigned char>(c) >= 0x80) {
+            std::size_t len = 1;
+            while (pos_ + len < s_.size() && (static_cast<unsigned char>(s_[pos_ + len]) & 0xC0) == 0x80) ++len;
+            const std::string ch = s_.substr(pos_, len);
+            if (ch == "\xE2\x80\x98" || ch == "\xE2\x80\x99" || ch == "\xE2\x80\x9C" || ch == "\xE2\x80\x9D")
+                return fail(pos_, "typographic quote '" + ch + "' in condition; write ' or \" around text");
+            return fail(pos_, "unexpected character '" + ch +
+                                  "' in condition; names use ASCII letters, digits and '_'");
+        } else if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) == 0x7f) {
             return fail(pos_, "unexpected character in condition (code " +
                                   std::to_string(static_cast<unsigned char>(c)) + ")");
         } else {
@@ -202,8 +216,11 @@ private:
                 while (pos_ < s_.size() && digit(s_[pos_])) ++pos_;
             }
         }
-        if (pos_ < s_.size() && (name_char(s_[pos_]) || s_[pos_] == '.'))
-            return fail(begin, "malformed number '" + s_.substr(begin, pos_ + 1 - begin) + "'");
+        if (pos_ < s_.size() && (name_char(s_[pos_]) || s_[pos_] == '.')) {
+            std::size_t stop = pos_;
+            while (stop < s_.size() && (name_char(s_[stop]) || s_[stop] == '.')) ++stop;
+            return fail(begin, "malformed number '" + s_.substr(begin, stop - begin) + "'");
+        }
         const std::string text = s_.substr(begin, pos_ - begin);
         if (is_float) {
             errno = 0;
@@ -255,6 +272,16 @@ private:
 
     // ------------------------------------------------------------ parser
     int add(ast_node n) {
+        // The checker and the emitter recurse over the tree: a long chain such
+        // as 1 + 1 + ... + 1 is as deep as it is long, so its depth is limited
+        // like the nesting of parentheses.
+        int depth = 0;  // a leaf; an operator is one level above its operands
+        for (int child : {n.lhs, n.rhs})
+            if (child >= 0) depth = std::max(depth, depth_[static_cast<std::size_t>(child)] + 1);
+        if (depth > max_depth)
+            fail(n.rhs >= 0 ? tree_.nodes[static_cast<std::size_t>(n.rhs)].begin : n.begin,
+                 "condition is nested too deeply (more than 100 levels of operators or parentheses)");
+        depth_.push_back(depth);
         tree_.nodes.push_back(std::move(n));
         return static_cast<int>(tree_.nodes.size() - 1);
     }
@@ -273,9 +300,9 @@ private:
     struct depth_guard {
         parser& p;
         explicit depth_guard(parser& q) : p(q) {
-            if (++p.depth_ > max_depth) p.fail(p.cur_.begin, "condition is nested too deeply (more than 100 levels)");
+            if (++p.depth_guard_level_ > max_depth) p.fail(p.cur_.begin, "condition is nested too deeply (more than 100 levels)");
         }
-        ~depth_guard() { --p.depth_; }
+        ~depth_guard() { --p.depth_guard_level_; }
     };
 
     int parse_or() {
@@ -405,9 +432,7 @@ private:
                 n.text = cur_.text;
                 advance();
                 return add(std::move(n));
-            case tok::lparen: {
-                depth_guard guard(*this);
-                if (failed_) return -1;
+            case tok::lparen: {  // one level: parse_or's guard
                 const std::size_t open = cur_.begin;
                 advance();
                 if (cur_.kind == tok::rparen) {
@@ -456,9 +481,7 @@ private:
         const bool is_query = segs.size() == 2 && segs[0] == "m" && (segs[1] == "isnow" || segs[1] == "wasever");
         if (cur_.kind == tok::lparen) {
             const std::size_t open = cur_.begin;
-            if (is_query) {
-                depth_guard guard(*this);
-                if (failed_) return -1;
+            if (is_query) {  // one level: parse_or's guard
                 advance();
                 if (cur_.kind == tok::rparen) {
                     fail(cur_.begin, "m." + segs[1] + "(...) needs a condition inside the parentheses");

@@ -1,12 +1,23 @@
 #include "config_loader.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <map>
 #include <set>
 
 #define TOML_HEADER_ONLY 1
 #define TOML_ENABLE_FORMATTERS 0
+// toml++ (3.3, 3.4) states the preconditions of its parser functions as
+// TOML_ASSERT_ASSUME: assert() without NDEBUG, __builtin_assume() with it.
+// A malformed table header such as [(x], [[[a]]] or [[= breaks one of them
+// (parse_key's first character; fixed upstream in marzer/tomlplusplus#301):
+// borg-gen aborted in debug builds and had undefined behavior in release
+// builds. Checked as nothing, the parser goes on to its own error for that
+// character, a normal parse_error. The plain TOML_ASSERTs stay.
+#include <toml++/impl/preprocessor.h>
+#undef TOML_ASSERT_ASSUME
+#define TOML_ASSERT_ASSUME(expr) static_cast<void>(0)
 #include <toml++/toml.h>
 
 #include "names.hpp"
@@ -77,8 +88,23 @@ std::vector<position> map_string(const source_file& src, const toml::node& node,
         if (i < t.size() && t[i] == '\n') ++i;
         else if (i + 1 < t.size() && t[i] == '\r' && t[i + 1] == '\n') i += 2;
     }
+    // The positions of increasing offsets, walked from the string's start:
+    // src.position_of() counts columns from the start of the line, so one
+    // call per byte took quadratic time on a long line (a 360 kB condition on
+    // one line: a minute).
+    std::size_t walked = i;
+    position here = src.position_of(i);
+    auto position_at = [&](std::size_t at) {
+        if (at < walked) return src.position_of(at);
+        for (; walked < at && walked < t.size(); ++walked) {
+            if (t[walked] == '\n') here = {here.line + 1, 1};
+            else if (!is_continuation(t[walked])) ++here.column;
+        }
+        return here;
+    };
     auto push = [&](std::size_t at, const std::string& bytes) {
-        for (std::size_t k = 0; k != bytes.size(); ++k) out.push_back(src.position_of(at));
+        const position p = position_at(at);
+        for (std::size_t k = 0; k != bytes.size(); ++k) out.push_back(p);
         decoded += bytes;
     };
     while (i < t.size()) {
@@ -140,8 +166,50 @@ std::vector<position> map_string(const source_file& src, const toml::node& node,
         i += len;
     }
     if (decoded != value) return fallback();
-    out.push_back(src.position_of(i));
+    out.push_back(position_at(i));
     return out;
+}
+
+/// toml++ limits the nesting of arrays and inline tables (TOML_MAX_NESTED_VALUES)
+/// but not that of dotted keys and table headers: each part of [a.a.a] or of
+/// a.a.a = 1 is one more table, and toml++ destroys its tables recursively,
+/// so a key of some 100000 parts overflowed the stack (even when parsing
+/// failed). A statement -- a table header, or a key and its value up to the
+/// newline outside brackets -- may therefore have at most max_statement_dots
+/// '.' outside strings and comments, which bounds the depth of the tree.
+/// Returns the offset of the first '.' too many, or npos.
+constexpr std::size_t max_statement_dots = 1000;
+
+std::size_t too_deeply_dotted(const std::string& t) {
+    std::size_t dots = 0, brackets = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+        const char c = t[i];
+        if (c == '#') {  // a comment, to the end of the line
+            while (i + 1 < t.size() && t[i + 1] != '\n') ++i;
+        } else if (c == '"' || c == '\'') {
+            const bool multi = t.compare(i, 3, std::string(3, c)) == 0;
+            for (i += multi ? 3 : 1; i < t.size(); ++i) {
+                if (c == '"' && t[i] == '\\') {
+                    ++i;  // an escape: the next byte is content
+                } else if (!multi && t[i] == '\n') {
+                    --i;  // unterminated (toml++ reports it): the newline ends the statement
+                    break;
+                } else if (t[i] == c && (!multi || t.compare(i, 3, std::string(3, c)) == 0)) {
+                    while (multi && i + 1 < t.size() && t[i + 1] == c) ++i;  // """"" ends with content quotes
+                    break;
+                }
+            }
+        } else if (c == '[' || c == '{') {
+            ++brackets;
+        } else if ((c == ']' || c == '}') && brackets > 0) {
+            --brackets;
+        } else if (c == '\n' && brackets == 0) {
+            dots = 0;
+        } else if (c == '.' && ++dots > max_statement_dots) {
+            return i;
+        }
+    }
+    return std::string::npos;
 }
 
 class loader {
@@ -149,11 +217,18 @@ public:
     loader(const source_file& src, config& cfg, diagnostics& diag) : src_(src), cfg_(cfg), diag_(diag) {}
 
     void load() {
+        if (const std::size_t at = too_deeply_dotted(src_.text()); at != std::string::npos) {
+            diag_.error(src_.position_of(at), "TOML nesting: more than " + std::to_string(max_statement_dots) +
+                                                  " '.' outside strings in one statement; keys and tables "
+                                                  "dotted this deeply are not supported");
+            return;
+        }
         toml::table root;
         try {
             root = toml::parse(src_.text(), src_.name());
         } catch (const toml::parse_error& e) {
-            diag_.error(pos_of(e.source()), "TOML syntax: " + std::string(e.description()));
+            const position where = pos_of(e.source());
+            diag_.error(where, "TOML syntax: " + explained(std::string(e.description()), where));
             return;
         }
         // Reserved tables first: the behaviors' types refer to them.
@@ -179,6 +254,39 @@ private:
 
     void error(position p, std::string m) { diag_.error(p, std::move(m)); }
 
+    /// toml++'s description of a syntax error, with what it usually means here.
+    std::string explained(const std::string& d, position where) const {
+        const std::string_view line = src_.line_text(where.line);
+        const std::size_t at = src_.offset_of(where) - src_.offset_of({where.line, 1});
+        const bool at_line_end = at >= line.size();
+        if (d.find("unescaped control characters") != std::string::npos && at_line_end)
+            return "unterminated string: the closing quote is missing (a \"...\" string ends on its line; "
+                   "use \"\"\"...\"\"\" for text on several lines)";
+        if (d.find("parsing string") != std::string::npos && d.find("end-of-file") != std::string::npos)
+            return "unterminated string: the closing quote is missing at the end of the file";
+        if (d.find("inline table") != std::string::npos && at_line_end)
+            return d + " (an inline table { ... } must be written on one line)";
+        if (d.find("could not determine value type") != std::string::npos ||
+            d.find("Error while parsing boolean") != std::string::npos) {
+            // The key of the value: the name before the last '=' ahead of the error.
+            std::string_view key = line.substr(0, std::min(at, line.size()));
+            key = key.substr(0, key.rfind('=') == std::string_view::npos ? 0 : key.rfind('='));
+            while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.remove_suffix(1);
+            std::size_t start = key.size();
+            while (start > 0 && (std::isalnum(static_cast<unsigned char>(key[start - 1])) || key[start - 1] == '_')) --start;
+            key = key.substr(start);
+            if (at < line.size() && line[at] == '=') return d + " (one '=' goes between a key and its value)";
+            if (key == "exceptions")
+                return d + " (conditions are quoted strings, e.g. exceptions = [\"m.isnow(robot.stalled == true)\"])";
+            if (key == "postcondition" || key == "exception" || key == "precondition")
+                return d + " (a condition is a quoted string, e.g. " + std::string(key) + " = \"m.isnow(cup.holding == true)\")";
+            if (d.find("Error while parsing boolean") != std::string::npos)
+                return d + " (TOML's booleans are true and false, in lower case)";
+            return d + " (text must be quoted: \"...\")";
+        }
+        return d;
+    }
+
     static std::vector<std::string> keys_of(std::initializer_list<const char*> l) {
         return {l.begin(), l.end()};
     }
@@ -186,9 +294,13 @@ private:
     /// Reports keys of `t` that are not in `allowed`.
     void check_keys(const toml::table& t, const std::vector<std::string>& allowed, const std::string& where) {
         for (auto&& [k, v] : t) {
-            if (std::find(allowed.begin(), allowed.end(), std::string(k.str())) == allowed.end())
-                error(pos_of(k), "unknown key '" + std::string(k.str()) + "' in " + where +
-                                     did_you_mean(k.str(), allowed));
+            if (std::find(allowed.begin(), allowed.end(), std::string(k.str())) == allowed.end()) {
+                std::string hint = did_you_mean(k.str(), allowed);
+                if (k.str() == "precondition" && !hint.empty())
+                    hint += " (a precondition belongs to a child: children = [ { name = \"...\", behavior = "
+                            "\"...\", precondition = \"...\" } ])";
+                error(pos_of(k), "unknown key '" + std::string(k.str()) + "' in " + where + hint);
+            }
         }
     }
 
@@ -301,7 +413,14 @@ private:
                     t.enumeration = static_cast<int>(i);
                     return t;
                 }
-            error(where, "unknown type '" + name + "'" + did_you_mean(name, type_names()) +
+            std::string hint = did_you_mean(name, type_names());
+            static const std::map<std::string, std::string> other_languages{
+                {"boolean", "bool"}, {"integer", "int"}, {"int64", "int"},   {"long", "int"},
+                {"double", "float"}, {"number", "float"}, {"real", "float"}, {"str", "string"},
+                {"text", "string"}};
+            if (auto it = other_languages.find(name); it != other_languages.end())
+                hint = "; did you mean '" + it->second + "'?";
+            error(where, "unknown type '" + name + "'" + hint +
                              " (types are bool, int, float, string, or an enumeration of [types])");
             return std::nullopt;
         }
@@ -363,7 +482,11 @@ private:
             if (k.freshness <= 0) k.freshness = cfg_.default_freshness;
             bool clash = false;
             for (auto& other : cfg_.memory)
-                if (other.cpp_name == k.cpp_name) {
+                if (other.name == k.name) {
+                    error(k.where, "memory key '" + k.name + "' is declared twice (first on line " +
+                                       std::to_string(other.where.line) + ")");
+                    clash = true;
+                } else if (other.cpp_name == k.cpp_name) {
                     error(k.where, "memory keys '" + other.name + "' and '" + k.name + "' both become the C++ name '" +
                                        k.cpp_name + "'");
                     clash = true;
@@ -372,14 +495,24 @@ private:
         }
     }
 
+    /// { type = "bool", ... }, not a table of nested keys. A key other than
+    /// the declaration's options makes it nested keys only if its value can
+    /// declare a key (a type name or a table): { type = "bool", fresh = 1 }
+    /// is a declaration with a misspelt option, reported by check_keys.
     static bool is_declaration_table(const toml::table& t) {
         if (!t.get("type") || !t.get("type")->is_string()) return false;
         for (auto&& [k, v] : t)
-            if (k.str() != "type" && k.str() != "freshness" && k.str() != "capacity" && k.str() != "description") return false;
+            if (k.str() != "type" && k.str() != "freshness" && k.str() != "capacity" && k.str() != "description" &&
+                (v.is_string() || v.is_table()))
+                return false;
         return true;
     }
 
-    void load_memory_keys(toml::table& t, const std::string& prefix, std::vector<memory_key>& out) {
+    /// Nested tables of memory keys, [memory.cup] or cup.holding = ...: TOML
+    /// does not limit how deep they go, the recursion here does.
+    static constexpr int max_key_parts = 100;
+
+    void load_memory_keys(toml::table& t, const std::string& prefix, std::vector<memory_key>& out, int parts = 1) {
         for (auto&& [k, v] : t) {
             const std::string part(k.str());
             if (prefix.empty() && (part == "freshness" || part == "postcondition" || part == "exception" || part == "exceptions" || part == "implementations" || part == "params" || part == "timeout")) continue;
@@ -390,7 +523,12 @@ private:
                     error(pos_of(k), "memory key '" + name + "' has no type");
                     continue;
                 }
-                load_memory_keys(*sub, name, out);
+                if (parts >= max_key_parts) {
+                    error(pos_of(k), "memory key '" + name.substr(0, 200) + (name.size() > 200 ? "...'" : "'") +
+                                         " has more than " + std::to_string(max_key_parts) + " parts");
+                    continue;
+                }
+                load_memory_keys(*sub, name, out, parts + 1);
                 continue;
             }
             const position where = pos_of(k);
@@ -492,10 +630,10 @@ private:
         behavior b;
         b.name = name;
         b.where = where;
-        if (const std::string p = identifier_problem(name); !p.empty()) {
+        // A bad name is reported, and the behavior is still read: its other
+        // errors are found, and a child naming it is not "undeclared".
+        if (const std::string p = identifier_problem(name); !p.empty())
             error(where, "behavior name '" + name + "' is " + p);
-            return;
-        }
         check_keys(*t,
                    keys_of({"description", "params", "postcondition", "exception", "exceptions", "timeout",
                             "implementations", "selector", "reward", "retry_next"}),
@@ -508,12 +646,19 @@ private:
         if (auto* pc = t->get("postcondition")) {
             b.postcondition = read_condition(*pc, "postcondition");
         } else {
-            error(where, "behavior '" + name +
-                             "' has no postcondition; write postcondition = \"False\" for one that runs until stopped");
+            const std::string reserved = nearest_name(name, {"borg", "types", "memory"});
+            error(where, "behavior '" + name + "' has no postcondition; " +
+                             (reserved.empty() ? "write postcondition = \"False\" for one that runs until stopped"
+                                               : "did you mean the reserved table [" + reserved + "]?"));
         }
         if (t->get("exception") && t->get("exceptions"))
             error(pos_of(*t->get("exceptions")), "behavior '" + name + "' has both 'exception' and 'exceptions'; list them all in exceptions = [...]");
-        if (auto* e = t->get("exception")) b.exceptions.push_back(read_condition(*e, "exception"));
+        if (auto* e = t->get("exception")) {
+            if (e->is_array())
+                error(pos_of(*e), "exception must be one condition; write a list as exceptions = [\"...\", \"...\"]");
+            else
+                b.exceptions.push_back(read_condition(*e, "exception"));
+        }
         if (auto* e = t->get("exceptions")) {
             if (auto* arr = e->as_array()) {
                 for (auto& x : *arr) b.exceptions.push_back(read_condition(x, "each exception"));
