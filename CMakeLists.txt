@@ -7,6 +7,7 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 
 option(BORG_BUILD_TESTS "Build the tests" ${PROJECT_IS_TOP_LEVEL})
 option(BORG_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
+option(BORG_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(BORG_WERROR "Treat warnings as errors" ${PROJECT_IS_TOP_LEVEL})
 option(BORG_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 set(BORG_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
@@ -47,6 +48,9 @@ endif()
 if(BORG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(BORG_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
 endif()
 
 # ---------------------------------------------------------------- install

@@ -3,13 +3,16 @@
 // variables the implementations change and "perception" writes into memory
 // at every tick of 100 ms of simulated time.
 //
-//   walk_and_grab [--empty-table] [--trace FILE] [--seed N]
+//   walk_and_grab [--empty-table] [--trace FILE] [--seed N] [--episodes N] [--stats FILE]
 //
 // Prints one line per start, finish, failure, exception and stop, then a
-// summary. Exit status 0 when the cup reached the kitchen.
+// summary. Exit status 0 when the cup reached the kitchen (in every episode).
+// --episodes repeats the task on a fresh world with what the selectors
+// learned carried over; --stats loads that from FILE first and saves it after.
 #include "behaviors.hpp"
 
 #include <borg/executive.hpp>
+#include <borg/select/file_storage.hpp>
 
 #include <cstdio>
 #include <cstring>
@@ -126,32 +129,59 @@ int main(int argc, char** argv) {
     bool empty_table = false;
     std::string trace_path;
     std::uint64_t seed = 1;
+    int episodes = 1;
+    std::string stats_path;
     app.add_flag("--empty-table", empty_table, "the cup disappears while the robot approaches it");
     app.add_option("--trace", trace_path, "write the run as Chrome trace JSON (open it in Perfetto)");
     app.add_option("--seed", seed, "seed of the implementation selectors");
+    app.add_option("--episodes", episodes, "run the task this many times, learning as it goes")->check(CLI::Range(1, 100000));
+    app.add_option("--stats", stats_path, "load the selectors' stats from this file first, save them after");
     CLI11_PARSE(app, argc, argv);
 
     world::state w;
-    w.table_emptied_by_someone_else = empty_table;
     borg::trace_recorder<256> recorder;
     using executive = borg::executive<robot::walk_and_grab, world::state, printer>;
     static executive exec{w, printer{&recorder}, seed};
-
     fmt::print("walk_and_grab: {} behaviors, the whole graph is one object of {} bytes\n",
                executive::behaviors::size, sizeof(executive));
-    exec.start({});
-    borg::seconds t = 0;
-    for (; t < 60.0 && (exec.ticks() == 0 || exec.status() == borg::status::running); t += 0.1) {
-        perceive(exec.memory(), w, t);
-        exec.tick(t);
-        if (exec.failed()) exec.stop();  // the caller of the root decides: here, a failure ends the run
+    if (!stats_path.empty()) fmt::print("{}\n", borg::load(exec, stats_path.c_str()).text());
+
+    bool all_ok = true;
+    for (int episode = 1; episode <= episodes; ++episode) {
+        if (episodes > 1) fmt::print("\nepisode {}\n", episode);
+        w = world::state{};
+        w.table_emptied_by_someone_else = empty_table;
+        exec.start({});
+        const borg::seconds begin = exec.now();
+        borg::seconds t = begin;
+        const std::uint64_t ticks_before = exec.ticks();
+        for (; t < begin + 60.0 && (exec.ticks() == ticks_before || exec.status() == borg::status::running); t += 0.1) {
+            perceive(exec.memory(), w, t);
+            exec.tick(t);
+            if (exec.failed()) exec.stop();  // the caller of the root decides: here, a failure ends the run
+        }
+        const bool ok = exec.status() == borg::status::finished && w.at == robot::location::kitchen && w.holding;
+        all_ok = all_ok && ok;
+        fmt::print("\n{} after {} ticks ({:.1f} s simulated): the robot is in the {}, {} the cup\n",
+                   ok ? "done" : "FAILED", exec.ticks() - ticks_before, exec.now() - begin, borg::enum_name(w.at),
+                   w.holding ? "holding" : "without");
+        for (const auto& r : exec.reasons()) fmt::print("  walk_and_grab failed: {}\n", r.text);
     }
 
-    const bool ok = exec.status() == borg::status::finished && w.at == robot::location::kitchen && w.holding;
-    fmt::print("\n{} after {} ticks ({:.1f} s simulated): the robot is in the {}, {} the cup\n",
-               ok ? "done" : "FAILED", exec.ticks(), exec.now(), borg::enum_name(w.at),
-               w.holding ? "holding" : "without");
-    for (const auto& r : exec.reasons()) fmt::print("  walk_and_grab failed: {}\n", r.text);
+    fmt::print("\nwhat the selectors learned (runs, successes, mean duration):\n");
+    exec.for_each_selector([](std::string_view behavior, const auto& names, const auto& selector) {
+        for (std::size_t i = 0; i != names.size(); ++i) {
+            const auto& a = selector.stats(i);
+            if (a.plays) fmt::print("  {:<16} {:<24} {:>4} {:>4} {:>7.2f} s\n", behavior, names[i], a.plays, a.successes, a.durations.mean);
+        }
+    });
+    if (!stats_path.empty()) {
+        if (!borg::save(exec, stats_path.c_str())) {
+            fmt::print(stderr, "walk_and_grab: cannot save the stats to {}\n", stats_path);
+            return 2;
+        }
+        fmt::print("stats saved to {}\n", stats_path);
+    }
     if (!trace_path.empty()) {
         std::FILE* f = std::fopen(trace_path.c_str(), "w");
         if (!f || !recorder.write_chrome_trace(f)) {
@@ -162,5 +192,5 @@ int main(int argc, char** argv) {
         std::fclose(f);
         fmt::print("trace written to {}\n", trace_path);
     }
-    return ok ? 0 : 1;
+    return all_ok ? 0 : 1;
 }

@@ -81,7 +81,6 @@ public:
     /// Starts the root behavior (stopping a run in progress first). Its
     /// clock starts now, or at the first tick if there was none yet.
     void start(const typename Root::params_type& params = {}, bool stop_root_on_exception = false) {
-        root_.stop(*this, "started again");
         root_.restart(*this);
         root_.init(Root::name, params, stop_root_on_exception, next_id());
         root_.start(*this);

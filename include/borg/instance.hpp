@@ -175,7 +175,6 @@ public:
         status_ = status::idle;
         failed_ = false;
         reasons_.clear();
-        state_.template emplace<0>();
     }
 
     /// Sets the failed flag with a reason.
@@ -294,8 +293,7 @@ private:
             if (!boost::hana::at_c<K>(children_of<I>()).precondition.holds(env)) return;
             child.start(rt);
         }
-        // status_ is checked again: a child may have stopped its parent's run through the selector
-        if (status_ == status::running) child.tick(rt);
+        child.tick(rt);
     }
 
     template <class RT>

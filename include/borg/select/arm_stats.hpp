@@ -40,14 +40,18 @@ struct arm_stats {
     }
 };
 
-/// The reward a bandit selector earns from one outcome, in [0, 1]:
-/// `success`: 1 or 0; `success_per_second`: 1 / (1 + seconds) for a success,
-/// 0 for a failure (a faster success earns more).
-[[nodiscard]] constexpr double reward_of(const outcome& o, reward_kind kind) noexcept {
+/// The reward a bandit selector earns from one outcome, in [0, 1].
+/// `success`: 1 for a success, 0 for a failure. `success_per_second`:
+/// 1 - duration / longest for a success, 0 for a failure, where `longest` is
+/// what a failure costs (the behavior's timeout): the mean reward is then
+/// 1 - expected cost / longest, so the implementation with the lowest
+/// expected time to a success, failures counted, earns the most.
+[[nodiscard]] constexpr double reward_of(const outcome& o, reward_kind kind, double longest) noexcept {
     if (!o.success) return 0.0;
     if (kind == reward_kind::success) return 1.0;
-    const double d = o.duration > 0 ? o.duration : 0.0;
-    return 1.0 / (1.0 + d);
+    if (!(longest > 0)) return 1.0;
+    const double r = 1.0 - o.duration / longest;
+    return r < 0 ? 0.0 : (r > 1 ? 1.0 : r);
 }
 
 }  // namespace borg::select

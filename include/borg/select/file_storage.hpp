@@ -8,6 +8,7 @@
 #include <string_view>
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "borg/select/persistence.hpp"
@@ -67,9 +68,15 @@ public:
     // ------------------------------------------------------------ reading
     storage_status open() noexcept {
         close();
-        rfd_ = ::open(path_, O_RDONLY | O_CLOEXEC);
-        if (rfd_ >= 0) return storage_status::ok;
-        return errno == ENOENT ? storage_status::missing : storage_status::error;
+        // O_NONBLOCK: a FIFO at `path` must not block the open; only a regular file is read
+        rfd_ = ::open(path_, O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+        if (rfd_ < 0) return errno == ENOENT ? storage_status::missing : storage_status::error;
+        struct stat st {};
+        if (::fstat(rfd_, &st) != 0 || !S_ISREG(st.st_mode)) {
+            close();
+            return storage_status::error;
+        }
+        return storage_status::ok;
     }
     long read(char* buf, std::size_t n) noexcept {
         for (;;) {

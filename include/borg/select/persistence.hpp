@@ -9,9 +9,10 @@
 // Loading checks the first line, every record and the checksum before it
 // changes anything. A missing file means priors; a file that is not a borg
 // stats file, has another format version, is truncated, damaged or
-// malformed is reported (load_report) and priors are kept. Records are
-// merged by name: implementations added since the file was written start
-// from priors, records of implementations that no longer exist are ignored.
+// malformed, or has two records of one implementation of the graph, is
+// reported (load_report) and priors are kept. Records are merged by name:
+// implementations added since the file was written start from priors,
+// records of implementations that no longer exist are ignored.
 // Nothing here allocates: lines are read into a fixed buffer.
 #pragma once
 
@@ -59,7 +60,7 @@ struct load_report {
     std::size_t merged = 0;          // records applied
     std::size_t ignored = 0;         // records of behaviors or implementations not in the graph
     std::size_t new_entries = 0;     // implementations of the graph the file did not have (priors)
-    char message[192] = "no stats loaded";
+    char message[512] = "no stats loaded";
 
     [[nodiscard]] constexpr bool ok() const noexcept { return status == loaded || status == missing; }
     [[nodiscard]] std::string_view text() const noexcept { return message; }
@@ -103,6 +104,13 @@ struct fields {
         }
     }
 };
+
+/// The checksum line: "checksum" and one more field. A record has 8 fields, so
+/// a behavior named checksum has records, not checksum lines.
+template <std::size_t N>
+constexpr bool is_checksum_line(const fields<N>& f) noexcept {
+    return f.count >= 1 && f.count != 8 && f.f[0] == "checksum";
+}
 
 inline bool parse(std::string_view s, std::uint64_t& v) noexcept {
     const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
@@ -191,10 +199,15 @@ bool save_stats(const Table& table, Writer& w) noexcept {
                 const auto r = std::to_chars(num[k], num[k] + sizeof num[k] - 1, values[k]);
                 *r.ptr = '\0';
             }
-            std::snprintf(line, sizeof line, "%.*s %.*s %llu %llu %s %llu %s %s\n", static_cast<int>(behavior.size()),
-                          behavior.data(), static_cast<int>(names[i].size()), names[i].data(),
-                          static_cast<unsigned long long>(a.plays), static_cast<unsigned long long>(a.successes),
-                          num[0], static_cast<unsigned long long>(a.durations.count), num[1], num[2]);
+            const int n = std::snprintf(
+                line, sizeof line, "%.*s %.*s %llu %llu %s %llu %s %s\n", static_cast<int>(behavior.size()),
+                behavior.data(), static_cast<int>(names[i].size()), names[i].data(),
+                static_cast<unsigned long long>(a.plays), static_cast<unsigned long long>(a.successes), num[0],
+                static_cast<unsigned long long>(a.durations.count), num[1], num[2]);
+            if (n < 0 || static_cast<std::size_t>(n) >= sizeof line) {
+                ok = false;  // a record longer than a line: it would be cut short, and the file unreadable
+                continue;
+            }
             put(line);
         }
     });
@@ -236,6 +249,14 @@ load_report load_stats(Table& table, Reader& r, std::string_view where = "stats"
                         where.data(), why);
         return report;
     };
+    auto unreadable = [&](const char* why) {
+        r.close();
+        report.status = load_report::unreadable;
+        report.merged = report.ignored = report.new_entries = 0;
+        detail::say(report.message, "%.*s: cannot be read (%s); every behavior starts from priors", wl, where.data(),
+                    why);
+        return report;
+    };
     {
         detail::line_reader<Reader> lines(r);
         std::string_view line;
@@ -243,7 +264,7 @@ load_report load_stats(Table& table, Reader& r, std::string_view where = "stats"
         for (;;) {
             const auto got = lines.next(line);
             if (got == detail::line_reader<Reader>::end) break;
-            if (got == detail::line_reader<Reader>::error) return reject(0, "read error");
+            if (got == detail::line_reader<Reader>::error) return unreadable("read error");
             if (got == detail::line_reader<Reader>::too_long) return reject(lines.line_number() + 1, "line too long");
             if (saw_checksum) return reject(lines.line_number(), "text after the checksum line");
             const detail::fields<9> f(line);
@@ -254,10 +275,11 @@ load_report load_stats(Table& table, Reader& r, std::string_view where = "stats"
                     return reject(1, "unsupported format version (this borg reads version 1)");
                 continue;
             }
-            if (f.count >= 1 && f.f[0] == "checksum") {
+            if (detail::is_checksum_line(f)) {
                 std::uint32_t want = 0;
                 const auto res = std::from_chars(f.f[1].data(), f.f[1].data() + f.f[1].size(), want, 16);
-                if (f.count != 2 || res.ec != std::errc{} || res.ptr != f.f[1].data() + f.f[1].size())
+                if (f.count != 2 || f.f[1].size() != 8 || res.ec != std::errc{} ||
+                    res.ptr != f.f[1].data() + f.f[1].size())
                     return reject(lines.line_number(), "malformed checksum line");
                 if (want != lines.checksum_before())
                     return reject(lines.line_number(), "checksum mismatch (the file is damaged or was edited)");
@@ -271,7 +293,8 @@ load_report load_stats(Table& table, Reader& r, std::string_view where = "stats"
                 !detail::parse(f.f[7], m2))
                 return reject(lines.line_number(), "malformed record (expected: behavior implementation plays "
                                                    "successes reward_sum durations mean m2)");
-            if (successes > plays || count > plays || reward < 0 || reward > static_cast<double>(plays) + 1e-9 ||
+            // a success earns at most 1, a failure 0: the reward is at most the successes
+            if (successes > plays || count > plays || reward < 0 || reward > static_cast<double>(successes) + 1e-9 ||
                 m2 < 0 || mean < 0)
                 return reject(lines.line_number(), "impossible numbers in a record");
         }
@@ -279,8 +302,39 @@ load_report load_stats(Table& table, Reader& r, std::string_view where = "stats"
         if (!saw_checksum) return reject(0, "truncated (no checksum line)");
     }
     r.close();
+    // Pass 1b: no implementation of the graph may have two records (which one
+    // would count?). One bit per implementation, for 64 behaviors at a time.
+    std::size_t behavior_count = 0;
+    table.for_each_selector([&](std::string_view, const auto&, auto&) { ++behavior_count; });
+    for (std::size_t first = 0; first < behavior_count; first += 64) {
+        if (r.open() != storage_status::ok) return unreadable("could not be read again");
+        std::uint64_t seen[64] = {};
+        detail::line_reader<Reader> lines(r);
+        std::string_view line;
+        while (lines.next(line) == detail::line_reader<Reader>::line) {
+            if (lines.line_number() == 1) continue;
+            const detail::fields<9> f(line);
+            if (detail::is_checksum_line(f)) break;
+            std::size_t b = 0;
+            bool twice = false;
+            table.for_each_selector([&](std::string_view behavior, const auto& names, auto&) {
+                const std::size_t k = b++;
+                if (k < first || k - first >= 64 || behavior != f.f[0]) return;
+                for (std::size_t i = 0; i != names.size() && i != 64; ++i)
+                    if (names[i] == f.f[1]) {
+                        const std::uint64_t bit = std::uint64_t{1} << i;
+                        twice = twice || (seen[k - first] & bit) != 0;
+                        seen[k - first] |= bit;
+                    }
+            });
+            if (twice)
+                return reject(lines.line_number(),
+                              "duplicate record (an earlier line has the same behavior and implementation)");
+        }
+        r.close();
+    }
     // Pass 2: apply by name.
-    if (r.open() != storage_status::ok) return reject(0, "could not be read again");
+    if (r.open() != storage_status::ok) return unreadable("could not be read again");
     table.for_each_selector([&](std::string_view, const auto& names, auto&) { report.new_entries += names.size(); });
     {
         detail::line_reader<Reader> lines(r);
@@ -288,7 +342,7 @@ load_report load_stats(Table& table, Reader& r, std::string_view where = "stats"
         while (lines.next(line) == detail::line_reader<Reader>::line) {
             if (lines.line_number() == 1) continue;
             const detail::fields<9> f(line);
-            if (f.f[0] == "checksum") break;
+            if (detail::is_checksum_line(f)) break;
             arm_stats a;
             detail::parse(f.f[2], a.plays);
             detail::parse(f.f[3], a.successes);

@@ -41,15 +41,16 @@ public:
 
     /// What a run of implementation i taught.
     void record(std::size_t i, const outcome& o) noexcept {
-        if (i >= N || !(o.duration >= 0)) return;
+        if (i >= N || !(o.duration >= 0) || !std::isfinite(o.duration)) return;  // a clock gone wrong teaches nothing
         arm_stats& a = arms_[i];
         ++a.plays;
         if (o.success) {
             ++a.successes;
             if (o.duration > longest_) longest_ = o.duration;
         }
-        a.reward_sum += reward_of(o, settings_.reward);
-        a.durations.add(o.success ? o.duration : failure_duration(o.duration));
+        const double longest = failure_duration(o.duration);
+        a.reward_sum += reward_of(o, settings_.reward, longest);
+        a.durations.add(o.success ? o.duration : longest);
     }
 
     [[nodiscard]] const arm_stats& stats(std::size_t i) const noexcept { return arms_[i]; }
