@@ -89,7 +89,12 @@ public:
 
     /// One tick at time `now` (seconds on the caller's clock).
     void tick(seconds now) {
-        if (!ticked_ && !std::isnan(now)) {
+        if (!ticked_ && std::isnan(now)) {  // no time is known yet: nothing can run
+            ++time_regressions_;
+            report_executive(trace_event::time_regression, "tick(NaN) before any valid time: the tick is skipped");
+            return;
+        }
+        if (!ticked_) {
             now_ = now;
             ticked_ = true;
             if (started_before_first_tick_) {

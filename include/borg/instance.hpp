@@ -101,7 +101,8 @@ public:
     static constexpr std::size_t implementation_count = implementations::size;
     static constexpr std::size_t exception_count =
         decltype(boost::hana::length(Behavior::exceptions))::value;
-    using reasons_type = failure_list<exception_count + 2>;
+    /// The timeout, each exception, and up to four set_failed reasons.
+    using reasons_type = failure_list<exception_count + 5>;
     static constexpr std::size_t none = static_cast<std::size_t>(-1);
 
     // ------------------------------------------------------------ what anyone may ask

@@ -45,7 +45,8 @@ struct failure_reason {
 }
 
 /// The reasons an instance failed, each once, in the order they happened.
-/// Capacity N is sized so that every distinct reason fits.
+/// Capacity N holds the timeout, every exception and a few set_failed
+/// reasons; reasons beyond it are counted in dropped().
 template <std::size_t N>
 class failure_list {
 public:
@@ -53,11 +54,16 @@ public:
     constexpr bool add(const failure_reason& r) noexcept {
         for (std::size_t i = 0; i != size_; ++i)
             if (items_[i] == r) return false;
-        if (size_ == N) return false;
+        if (size_ == N) {
+            ++dropped_;
+            return false;
+        }
         items_[size_++] = r;
         return true;
     }
-    constexpr void clear() noexcept { size_ = 0; }
+    constexpr void clear() noexcept { size_ = dropped_ = 0; }
+    /// Distinct reasons that did not fit.
+    [[nodiscard]] constexpr std::size_t dropped() const noexcept { return dropped_; }
     [[nodiscard]] constexpr std::size_t size() const noexcept { return size_; }
     [[nodiscard]] constexpr bool empty() const noexcept { return size_ == 0; }
     [[nodiscard]] constexpr const failure_reason& operator[](std::size_t i) const noexcept { return items_[i]; }
@@ -72,6 +78,7 @@ public:
 private:
     std::array<failure_reason, N> items_{};
     std::size_t size_ = 0;
+    std::size_t dropped_ = 0;
 };
 
 /// A short list of at most N items, without allocation (the children lists

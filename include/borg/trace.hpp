@@ -121,7 +121,8 @@ public:
     bool write_chrome_trace(std::FILE* out) const {
         bool ok = true;
         write_chrome_trace([&](std::string_view s) {
-            if (ok && std::fwrite(s.data(), 1, s.size(), out) != s.size()) ok = false;
+            // an empty piece may have a null data(): fwrite's pointer must not be null
+            if (ok && !s.empty() && std::fwrite(s.data(), 1, s.size(), out) != s.size()) ok = false;
         });
         return ok && std::fflush(out) == 0;
     }

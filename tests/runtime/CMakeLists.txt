@@ -1,0 +1,15 @@
+# tests/runtime: the executive, instances, memory, selectors and trace
+# against the behaviors of behaviors.config (generated as namespace rt),
+# on simulated time.
+borg_add_doctest(test_runtime
+  SOURCES
+    test_tick.cpp
+    test_children.cpp
+    test_memory.cpp
+    test_selector.cpp
+    test_trace.cpp
+    test_storage.cpp
+    test_example_a2.cpp
+  LABELS runtime)
+borg_generate(TARGET test_runtime CONFIG behaviors.config NAMESPACE rt)
+target_include_directories(test_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,0 +1,126 @@
+// The memory as conditions see it through the executive: m.isnow's
+// freshness, m.wasever's latch, keys never written, NaN refused.
+#include "implementations.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include <doctest/doctest.h>
+
+TEST_CASE("m.isnow: every key in it written within its freshness (a stale key makes it false)") {
+    rtt::reset();
+    using exec_type = rtt::logged_executive<rt::fresh_wait>;  // m.isnow(seen == true and level > 0)
+    static_assert(rt::keys::seen::freshness == 0.5);
+    static_assert(rt::keys::level::freshness == 5.0);
+
+    SUBCASE("seen is stale: false, though its value is still true") {
+        exec_type exec;
+        exec.start();
+        exec.tick(0.0);
+        exec.memory().write<rt::keys::seen>(true, 0.0);
+        exec.memory().write<rt::keys::level>(1, 0.0);
+        exec.tick(0.6);
+        CHECK(exec.status() == borg::status::running);
+        CHECK(exec.memory().holds(rt::mem::seen == true));
+        CHECK_FALSE(exec.memory().holds(borg::isnow(rt::mem::seen == true)));
+        CHECK(exec.memory().holds(borg::isnow(rt::mem::level > 0)));
+
+        exec.memory().write<rt::keys::seen>(true, 0.6);
+        exec.tick(0.7);
+        CHECK(exec.status() == borg::status::finished);
+    }
+    SUBCASE("seen is fresh, level is stale: false") {
+        exec_type exec;
+        exec.start();
+        exec.memory().write<rt::keys::level>(1, 0.0);
+        exec.tick(0.0);
+        exec.memory().write<rt::keys::seen>(true, 6.0);
+        exec.tick(6.0);
+        CHECK(exec.status() == borg::status::running);
+        exec.memory().write<rt::keys::level>(2, 6.0);
+        exec.tick(6.1);
+        CHECK(exec.status() == borg::status::finished);
+    }
+    SUBCASE("a write without a time stamp is stamped with the time of the last tick") {
+        exec_type exec;
+        exec.start();
+        exec.tick(3.0);
+        exec.memory().write<rt::keys::seen>(true);
+        exec.memory().write<"level">(1);
+        CHECK(exec.memory().written_at<rt::keys::seen>() == 3.0);
+        CHECK(exec.memory().written_at<rt::keys::level>() == 3.0);
+        exec.tick(3.4);
+        CHECK(exec.status() == borg::status::finished);
+    }
+    SUBCASE("both fresh: true at once") {
+        exec_type exec;
+        exec.start();
+        exec.memory().write<rt::keys::seen>(true, 0.0);
+        exec.memory().write<rt::keys::level>(1, 0.0);
+        exec.tick(0.4);
+        CHECK(exec.status() == borg::status::finished);
+    }
+}
+
+TEST_CASE("m.wasever: a fact true only between two ticks still counts") {
+    rtt::reset();
+    SUBCASE("true at 0.03, false again at 0.06, ticks at 0 and 0.1") {
+        rtt::logged_executive<rt::latch_wait> exec;  // m.wasever(bump == true)
+        exec.start();
+        exec.tick(0.0);
+        CHECK(exec.status() == borg::status::running);
+        exec.memory().write<rt::keys::bump>(true, 0.03);
+        exec.memory().write<rt::keys::bump>(false, 0.06);
+        exec.tick(0.1);
+        CHECK_FALSE(exec.memory().holds(borg::isnow(rt::mem::bump == true)));
+        CHECK(exec.status() == borg::status::finished);
+    }
+    SUBCASE("never true: the latch stays open") {
+        rtt::logged_executive<rt::latch_wait> exec;
+        exec.start();
+        exec.tick(0.0);
+        exec.memory().write<rt::keys::bump>(false, 0.03);
+        exec.memory().write<rt::keys::bump>(false, 0.06);
+        exec.tick(0.1);
+        exec.tick(10.0);
+        CHECK(exec.status() == borg::status::running);
+    }
+}
+
+TEST_CASE("a key never written makes comparisons false") {
+    rtt::reset();
+    rtt::logged_executive<rt::unknown_wait> exec;  // count < 100 or count >= 100 or count != 5
+    exec.start();
+    for (double t = 0.0; t < 5.0; t += 1.0) exec.tick(t);
+    CHECK(exec.status() == borg::status::running);
+    const auto& m = exec.memory();
+    CHECK_FALSE(m.value<rt::keys::count>().has_value());
+    CHECK(m.written_at<rt::keys::count>() == borg::never);
+    CHECK_FALSE(m.holds(rt::mem::count < 100));
+    CHECK_FALSE(m.holds(rt::mem::count >= 100));
+    CHECK_FALSE(m.holds(rt::mem::count == 5));
+    CHECK_FALSE(m.holds(rt::mem::count != 5));
+    CHECK_FALSE(m.holds(borg::isnow(rt::mem::count != 5)));
+
+    exec.memory().write<rt::keys::count>(7, 5.0);
+    exec.tick(5.0);
+    CHECK(exec.status() == borg::status::finished);
+}
+
+TEST_CASE("writing a NaN into a float key is refused: the old value stays") {
+    rtt::reset();
+    rtt::logged_executive<rt::speed_wait> exec;  // m.isnow(speed > 1.0)
+    auto& m = exec.memory();
+    CHECK(m.write<rt::keys::speed>(2.0, 0.0) == borg::write_status::ok);
+    CHECK(m.write<rt::keys::speed>(std::numeric_limits<double>::quiet_NaN(), 0.1) == borg::write_status::refused_nan);
+    CHECK(m.write<"speed">(std::nan(""), 0.15) == borg::write_status::refused_nan);
+    REQUIRE(m.value<rt::keys::speed>().has_value());
+    CHECK(*m.value<rt::keys::speed>() == 2.0);
+    CHECK(m.written_at<rt::keys::speed>() == 0.0);
+    CHECK(m.refused_writes() == 2);
+    CHECK(m.last_refusal() == borg::write_status::refused_nan);
+
+    exec.start();
+    exec.tick(0.2);
+    CHECK(exec.status() == borg::status::finished);  // 2.0 > 1.0: a NaN would have made it false
+}
