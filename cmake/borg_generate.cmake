@@ -1,11 +1,13 @@
-# borg_generate(TARGET <target> CONFIG <behaviors.config>
+# borg_generate(TARGET <target> CONFIG <behaviors.config> [<more.config>...]
 #               [NAMESPACE <ns>] [HEADER <name.hpp>] [DOT <file.dot>])
 #
-# Runs borg-gen on CONFIG at build time (again whenever CONFIG changes) and
-# adds the generated header to TARGET: `#include "<HEADER>"` (by default the
-# config's name with .hpp, e.g. behaviors.hpp). TARGET is linked to borg::borg.
+# Runs borg-gen on the CONFIG files (read as one config, e.g. your behaviors
+# and a robot's [memory] fragment such as ${BORG_PIONEER_CONFIG}) at build
+# time, again whenever one of them changes, and adds the generated header to
+# TARGET: `#include "<HEADER>"` (by default the first config's name with
+# .hpp, e.g. behaviors.hpp). TARGET is linked to borg::borg.
 function(borg_generate)
-  cmake_parse_arguments(PARSE_ARGV 0 ARG "" "TARGET;CONFIG;NAMESPACE;HEADER;DOT" "")
+  cmake_parse_arguments(PARSE_ARGV 0 ARG "" "TARGET;NAMESPACE;HEADER;DOT" "CONFIG")
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "borg_generate: unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -18,17 +20,22 @@ function(borg_generate)
   if(NOT TARGET borg::borg-gen)
     message(FATAL_ERROR "borg_generate: borg::borg-gen is not known; find_package(borg) first")
   endif()
-  get_filename_component(config "${ARG_CONFIG}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
-  if(NOT EXISTS "${config}")
-    message(FATAL_ERROR "borg_generate: config file ${config} does not exist")
-  endif()
+  set(configs "")
+  foreach(c IN LISTS ARG_CONFIG)
+    get_filename_component(c "${c}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+    if(NOT EXISTS "${c}")
+      message(FATAL_ERROR "borg_generate: config file ${c} does not exist")
+    endif()
+    list(APPEND configs "${c}")
+  endforeach()
+  list(GET configs 0 config)
   if(NOT ARG_HEADER)
     get_filename_component(stem "${config}" NAME_WE)
     set(ARG_HEADER "${stem}.hpp")
   endif()
   set(outdir "${CMAKE_CURRENT_BINARY_DIR}/borg_generated/${ARG_TARGET}")
   set(header "${outdir}/${ARG_HEADER}")
-  set(args "${config}" -o "${header}")
+  set(args ${configs} -o "${header}")
   if(ARG_NAMESPACE)
     list(APPEND args --namespace "${ARG_NAMESPACE}")
   endif()
@@ -46,7 +53,7 @@ function(borg_generate)
   add_custom_command(
     OUTPUT ${outputs}
     COMMAND borg::borg-gen ${args}
-    DEPENDS "${config}" borg::borg-gen
+    DEPENDS ${configs} borg::borg-gen
     COMMENT "borg-gen ${ARG_CONFIG}"
     VERBATIM)
   # CMake runs a custom command only for targets of the directory that adds

@@ -1,6 +1,7 @@
-// borg-gen CONFIG -o OUT.hpp [--namespace NS] [--dot OUT.dot]
+// borg-gen CONFIG [CONFIG...] -o OUT.hpp [--namespace NS] [--dot OUT.dot] [--check]
 //
-// Reads behaviors.config and writes the C++ header of its behaviors. On any
+// Reads behaviors.config (and any further config files, read as one: e.g. a
+// robot's [memory] fragment) and writes the C++ header of its behaviors. On any
 // error it prints every problem as FILE:LINE:COL: error: ..., writes
 // nothing, and exits with status 1.
 #include <cerrno>
@@ -95,10 +96,11 @@ bool read_file(const std::string& path, std::string& text, std::string& error) {
 
 int main(int argc, char** argv) {
     CLI::App app{"borg-gen: turns behaviors.config into the C++ header of its behaviors"};
-    std::string config_path, output_path, dot_path;
+    std::vector<std::string> config_paths;
+    std::string output_path, dot_path;
     borg::gen::generate_options options;
     bool check_only = false;
-    app.add_option("CONFIG", config_path, "the behaviors.config to read")->required();
+    app.add_option("CONFIG", config_paths, "the behaviors.config to read, and any more files read with it")->required();
     app.add_option("-o,--output", output_path, "the header to write");
     app.add_option("--namespace", options.namespace_name, "C++ namespace of the generated code (a or a::b)")
         ->default_str(options.namespace_name);
@@ -111,15 +113,22 @@ int main(int argc, char** argv) {
         return app.exit(e) == 0 ? 0 : 2;
     }
 
-    std::string text, error;
-    if (!read_file(config_path, text, error)) {
-        std::cerr << "borg-gen: error: " << error << '\n';
-        return 1;
+    std::string error;
+    std::vector<borg::gen::input_file> inputs;
+    for (const auto& path : config_paths) {
+        std::string text;
+        if (!read_file(path, text, error)) {
+            std::cerr << "borg-gen: error: " << error << '\n';
+            return 1;
+        }
+        inputs.push_back({path, std::move(text)});
     }
-    const auto result = borg::gen::generate(config_path, text, options);
+    const auto result = borg::gen::generate(inputs, options);
     if (!result.ok()) {
+        std::string names;
+        for (std::size_t i = 0; i != config_paths.size(); ++i) names += (i ? ", " : "") + config_paths[i];
         std::cerr << result.errors << result.error_count << (result.error_count == 1 ? " error" : " errors")
-                  << " in " << config_path << "; nothing written\n";
+                  << " in " << names << "; nothing written\n";
         return 1;
     }
     if (check_only) return 0;

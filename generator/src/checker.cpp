@@ -312,7 +312,9 @@ private:
         return child_status_named(index, segs[0], n.text);
     }
 
-    std::optional<node_info> child_status_named(int index, const std::string& child, const std::string& status) {
+    // `child` by value: callers pass a segment of n.segments, which is
+    // replaced below (self.grab.finished freed 'grab' before it was read).
+    std::optional<node_info> child_status_named(int index, const std::string child, const std::string& status) {
         ast_node& n = node(index);
         n.kind = node_kind::child_status;
         n.segments = {child};

@@ -11,7 +11,8 @@ bool is_continuation_byte(char c) { return (static_cast<unsigned char>(c) & 0xC0
 
 }  // namespace
 
-source_file::source_file(std::string name, std::string text) : name_(std::move(name)), text_(std::move(text)) {
+source_file::source_file(std::string name, std::string text, std::uint16_t index)
+    : name_(std::move(name)), text_(std::move(text)), index_(index) {
     line_starts_.push_back(0);
     for (std::size_t i = 0; i != text_.size(); ++i)
         if (text_[i] == '\n') line_starts_.push_back(i + 1);
@@ -24,7 +25,7 @@ position source_file::position_of(std::size_t offset) const noexcept {
     std::uint32_t column = 1;
     for (std::size_t i = line_starts_[line_index]; i < offset; ++i)
         if (!is_continuation_byte(text_[i])) ++column;
-    return {static_cast<std::uint32_t>(line_index + 1), column};
+    return {static_cast<std::uint32_t>(line_index + 1), column, index_};
 }
 
 std::size_t source_file::offset_of(position p) const noexcept {
@@ -68,6 +69,7 @@ std::string source_file::format(const diagnostic& d) const {
 
 void diagnostics::sort() {
     std::stable_sort(list_.begin(), list_.end(), [](const diagnostic& a, const diagnostic& b) {
+        if (a.where.file != b.where.file) return a.where.file < b.where.file;
         return a.where.line != b.where.line ? a.where.line < b.where.line : a.where.column < b.where.column;
     });
     list_.erase(std::unique(list_.begin(), list_.end(),

@@ -8,10 +8,12 @@
 
 namespace borg::gen {
 
-/// A place in the source: 1-based line and column (columns count characters).
+/// A place in the source: which input file (0 for the first), 1-based line
+/// and column (columns count characters).
 struct position {
     std::uint32_t line = 0;
     std::uint32_t column = 0;
+    std::uint16_t file = 0;
     friend bool operator==(const position&, const position&) = default;
 };
 
@@ -24,10 +26,12 @@ struct diagnostic {
 /// positions and back, and prints diagnostics the way a compiler does.
 class source_file {
 public:
-    source_file(std::string name, std::string text);
+    source_file(std::string name, std::string text, std::uint16_t index = 0);
 
     [[nodiscard]] const std::string& name() const noexcept { return name_; }
     [[nodiscard]] const std::string& text() const noexcept { return text_; }
+    /// Which input file this is (the `file` of its positions).
+    [[nodiscard]] std::uint16_t index() const noexcept { return index_; }
 
     [[nodiscard]] position position_of(std::size_t offset) const noexcept;
     [[nodiscard]] std::size_t offset_of(position p) const noexcept;
@@ -39,6 +43,7 @@ public:
 private:
     std::string name_;
     std::string text_;
+    std::uint16_t index_ = 0;
     std::vector<std::size_t> line_starts_;
 };
 

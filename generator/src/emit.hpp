@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "model.hpp"
 
@@ -9,7 +10,7 @@ namespace borg::gen {
 
 struct emit_options {
     std::string namespace_name;  // a or a::b
-    std::string config_name;     // as the conditions' `where` shows it: behaviors.config
+    std::vector<std::string> config_names;  // as the conditions' `where` shows them: behaviors.config
 };
 
 [[nodiscard]] std::string emit_header(const config& cfg, const emit_options& options);

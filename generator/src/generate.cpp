@@ -22,23 +22,34 @@ std::string namespace_problem(const std::string& ns) {
 }
 
 generate_result generate(const std::string& file_name, const std::string& text, const generate_options& options) {
+    return generate(std::vector<input_file>{{file_name, text}}, options);
+}
+
+generate_result generate(const std::vector<input_file>& files, const generate_options& options) {
     generate_result result;
-    const source_file src(file_name, text);
+    std::vector<source_file> sources;
+    std::vector<std::string> bases;
+    for (std::size_t i = 0; i != files.size(); ++i) {
+        sources.emplace_back(files[i].name, files[i].text, static_cast<std::uint16_t>(i));
+        const std::size_t slash = files[i].name.find_last_of('/');
+        bases.push_back(slash == std::string::npos ? files[i].name : files[i].name.substr(slash + 1));
+    }
     diagnostics diag;
     config cfg;
-    if (const std::string p = namespace_problem(options.namespace_name); !p.empty()) {
+    if (files.empty() || files.size() > 1000) {
+        diag.error({}, "expected from 1 to 1000 config files");
+    } else if (const std::string p = namespace_problem(options.namespace_name); !p.empty()) {
         diag.error({}, "invalid --namespace '" + options.namespace_name + "': " + p);
     } else {
-        load_config(src, cfg, diag);
+        load_config(sources, cfg, diag);
         check_config(cfg, diag);
     }
     diag.sort();
-    for (const auto& d : diag.list()) result.errors += src.format(d);
+    for (const auto& d : diag.list())
+        result.errors += sources.empty() ? d.message + "\n" : sources[d.where.file < sources.size() ? d.where.file : 0].format(d);
     result.error_count = diag.size();
     if (!result.ok()) return result;
-    const std::size_t slash = file_name.find_last_of('/');
-    const std::string base = slash == std::string::npos ? file_name : file_name.substr(slash + 1);
-    result.header = emit_header(cfg, {options.namespace_name, base});
+    result.header = emit_header(cfg, {options.namespace_name, bases});
     result.dot = emit_dot(cfg);
     return result;
 }

@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace borg::gen {
 
@@ -18,10 +19,21 @@ struct generate_result {
     [[nodiscard]] bool ok() const noexcept { return error_count == 0; }
 };
 
-/// Reads, checks and emits. `file_name` is used in messages and in the
-/// conditions' places (only its last component).
+/// One input: its name (used in messages, and its last component in the
+/// conditions' places) and its text.
+struct input_file {
+    std::string name;
+    std::string text;
+};
+
+/// Reads, checks and emits one config.
 [[nodiscard]] generate_result generate(const std::string& file_name, const std::string& text,
                                        const generate_options& options = {});
+
+/// Reads several files as one config (e.g. a robot's fragment and the
+/// behaviors that use it): the [types], [memory] and [borg] tables of all of
+/// them, then their behaviors.
+[[nodiscard]] generate_result generate(const std::vector<input_file>& files, const generate_options& options = {});
 
 /// Why `ns` cannot be a C++ namespace name (a or a::b), or empty.
 [[nodiscard]] std::string namespace_problem(const std::string& ns);

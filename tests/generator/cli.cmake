@@ -77,3 +77,23 @@ foreach(want "mistakes.config:9:26: error: undeclared memory key 'cup.holdng'; d
   string(FIND "${err}" "${want}" at)
   expect("mistakes: missing '${want}' in:\n${err}" at GREATER -1)
 endforeach()
+
+# Several config files read as one: a robot's fragment and the behaviors using it.
+execute_process(COMMAND "${BORG_GEN}" "${SOURCE}/tests/configs/multi/robot.config" "${SOURCE}/tests/configs/multi/behaviors.config"
+                        -o "${WORK}/multi.hpp" RESULT_VARIABLE rc ERROR_VARIABLE err)
+expect("two configs: status ${rc}: ${err}" rc EQUAL 0)
+file(READ "${WORK}/multi.hpp" multi)
+foreach(want "from robot.config and behaviors.config" "\"behaviors.config:4:18\"" "struct robot_x" "enum class side")
+  string(FIND "${multi}" "${want}" at)
+  expect("two configs: '${want}' not in the header" at GREATER -1)
+endforeach()
+# An error in the second file names that file; a key declared in both is reported.
+execute_process(COMMAND "${BORG_GEN}" "${SOURCE}/tests/configs/multi/robot.config" "${SOURCE}/tests/configs/multi/bad.config"
+                        -o "${WORK}/multi_bad.hpp" RESULT_VARIABLE rc ERROR_VARIABLE err)
+expect("bad second config: status ${rc}" rc EQUAL 1)
+foreach(want "bad.config:2:1: error: memory key 'robot.x' is declared twice"
+             "bad.config:5:26: error: undeclared memory key 'robot.y'")
+  string(FIND "${err}" "${want}" at)
+  expect("bad second config: missing '${want}' in:\n${err}" at GREATER -1)
+endforeach()
+expect("bad second config: a header was written" NOT EXISTS ${WORK}/multi_bad.hpp)
