@@ -10,6 +10,7 @@ option(BORG_BUILD_EXAMPLES "Build the examples" ${PROJECT_IS_TOP_LEVEL})
 option(BORG_BUILD_BENCHMARKS "Build the benchmarks" ${PROJECT_IS_TOP_LEVEL})
 option(BORG_WERROR "Treat warnings as errors" ${PROJECT_IS_TOP_LEVEL})
 option(BORG_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(BORG_BUILD_SIM "Build pioneer-sim, the simulated Pioneer 3-DX" ON)
 set(BORG_SANITIZE "" CACHE STRING "Sanitizers for every target, e.g. address,undefined")
 
 include(GNUInstallDirs)
@@ -41,9 +42,16 @@ add_subdirectory(generator)
 
 include(cmake/borg_generate.cmake)
 
+# The [memory] fragment the Pioneer body writes (robot.x, robot.stalled, ...):
+# borg_generate(TARGET t CONFIG behaviors.config ${BORG_PIONEER_CONFIG}).
+set(BORG_PIONEER_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config/pioneer.config)
+
 # ---------------------------------------------------------------- the rest
 if(BORG_BUILD_EXAMPLES)
   add_subdirectory(examples)
+endif()
+if(BORG_BUILD_SIM)
+  add_subdirectory(sim)
 endif()
 if(BORG_BUILD_TESTS)
   enable_testing()
@@ -56,12 +64,14 @@ endif()
 # ---------------------------------------------------------------- install
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/borg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES config/pioneer.config DESTINATION ${CMAKE_INSTALL_DATADIR}/borg OPTIONAL)
 install(TARGETS borg borg-gen EXPORT borgTargets
   RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(EXPORT borgTargets NAMESPACE borg:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/borg)
 configure_package_config_file(cmake/borgConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/borgConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/borg)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/borg
+  PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/borgConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES
