@@ -16,7 +16,8 @@ set(cases
   "missing_implementation|borg graph: an implementation listed in behaviors\\.config has no C\\+\\+ type"
   "contains_itself|borg graph: a behavior contains itself"
   "precondition_missing_child|borg graph: a condition names a child that this implementation does not have"
-  "postcondition_missing_child|borg graph: a condition names a child that this implementation does not have")
+  "postcondition_missing_child|borg graph: a condition names a child that this implementation does not have"
+  "memory_wrong_type|borg memory: the value written has the wrong type for this key")
 foreach(entry IN LISTS cases)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 case)

@@ -1,0 +1,20 @@
+// Writing a value of the wrong type to a memory key does not compile.
+#include "implementations.hpp"
+
+struct gcf::needs_child_with {
+    static constexpr auto children = borg::children(borg::declare_child<gcf::leaf>("helper", {}, borg::always));
+};
+struct gcf::needs_child_without {
+    static constexpr auto children = borg::children(borg::declare_child<gcf::leaf>("helper", {}, borg::always));
+};
+
+int main() {
+    borg::executive<gcf::needs_child> exec;
+#ifdef BORG_EXPECT_FAILURE
+    exec.memory().write<gcf::keys::flag>(1.5, 0.0);  // flag is a bool
+#else
+    exec.memory().write<gcf::keys::flag>(true, 0.0);
+#endif
+    exec.start();
+    exec.tick(0);
+}
