@@ -1,0 +1,577 @@
+// borg/sim/server.hpp - the robot side of ARCOS for a simulated robot: a
+// state machine over bytes, on injected time.
+//
+//   borg::sim::robot bot{w};
+//   borg::sim::arcos_server srv{bot};
+//   srv.receive(bytes_from_client);          // any pieces, any time
+//   srv.step(0.01);                          // time passes: the robot moves, SIPs are queued
+//   n = srv.read(buf, sizeof buf);           // bytes for the client
+//
+// The same object serves an in-process link (link.hpp) and a TCP socket
+// (tcp_server.hpp): it never touches a clock or a file descriptor. It uses
+// the codec of borg/body/arcos for framing (decoder), commands
+// (parse_command), the SYNC2 reply, the SIP and the CONFIG packet.
+//
+// As a real ARCOS robot does:
+// - Handshake. SYNC0 is echoed (FA FB 03 00 00 00), then SYNC1 (echo
+//   FA FB 03 01 00 01), then SYNC2 is answered with the name, "Pioneer" and
+//   the subclass ("p3dx-sh"). A SYNC0 at any point of the handshake starts
+//   it again (and is echoed); an out-of-order SYNC1 or SYNC2 sends the
+//   handshake back to SYNC0 without a reply. Other packets during the
+//   handshake are ignored. After SYNC2, 0 / 1 / 2 mean PULSE / OPEN /
+//   CLOSE; a 0 before OPEN is taken for a new SYNC0.
+// - OPEN (bare, or with an integer, as ARIA sends it) starts the SIP
+//   stream: a standard SIP every cycle (100 ms), type 0x33 while moving and
+//   0x32 standing, odometry in the subclass's factors, the sonar readings
+//   that fit in N <= 200 (those that do not go first in the next SIP), the
+//   gripper bits, FLAGS with the motors and sonar bits. The odometry
+//   restarts at 0, 0, 0 at OPEN (option).
+// - The motors start disabled; ENABLE 1 enables them; motion commands
+//   before that are ignored.
+// - Commands: PULSE, OPEN, CLOSE, ENABLE, SETA, SETV, SETO, MOVE, ROTATE,
+//   SETRV, VEL, HEAD, DHEAD, CONFIG, DCHEAD, RVEL, SETRA, SONAR, STOP,
+//   DIGOUT, VEL2, GRIPPER, GRIPPERVAL, GRIPREQUEST (0xE0 packets: type 1,
+//   the DIGIN switches, the grasp time), BUMPSTALL (accepted), E_STOP,
+//   SIM_SET_POSE, SIM_RESET, BATTEST. Integer arguments are read by
+//   parse_command (bare forms of OPEN, CLOSE, PULSE, CONFIG and SETO work;
+//   SETO with three ints sets the odometry to them). Everything else,
+//   62 (BATTERYINFO) included, is ignored and counted.
+// - CONFIG is answered at once with a full 0x20 packet: the limits in use,
+//   non-zero tops, the SIP cycle, the watchdog time, a gripper.
+// - Watchdog: with no client packet for 2 s (option) the robot brakes to a
+//   stop; the next packet lets it resume its set points.
+// - CLOSE stops the stream, disables the motors, and resets the limits
+//   and the sonar to their defaults; the handshake starts again. The
+//   transport learns it from the `closed` event (a TCP server then hangs up).
+//
+// No allocation, no exceptions. The robot must outlive the server.
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string_view>
+
+#include "borg/body/arcos/commands.hpp"
+#include "borg/body/arcos/config_packet.hpp"
+#include "borg/body/arcos/decoder.hpp"
+#include "borg/body/arcos/identity.hpp"
+#include "borg/body/arcos/packet.hpp"
+#include "borg/body/arcos/sip_encoder.hpp"
+#include "borg/sim/geometry.hpp"
+#include "borg/sim/robot.hpp"
+#include "borg/time.hpp"
+
+namespace borg::sim {
+
+struct server_options {
+    /// The name in the SYNC2 reply and the CONFIG packet (at most 63 characters).
+    std::string_view name = "pioneer-sim";
+    seconds cycle = 0.1;      // the SIP cycle, s
+    seconds watchdog = 2.0;   // s without a client packet before the robot stops; 0: never
+    body::arcos::sip_layout layout = body::arcos::sip_layout::arcos;
+    std::size_t sip_limit = body::arcos::safe_count;  // the largest count N of a SIP
+    bool reset_odometry_on_open = true;
+};
+
+/// Where the session is.
+enum class server_state : std::uint8_t {
+    sync0,  // waiting for SYNC0 (no session)
+    sync1,  // SYNC0 echoed, waiting for SYNC1
+    sync2,  // SYNC1 echoed, waiting for SYNC2
+    ready,  // SYNC2 answered, waiting for OPEN
+    open,   // SIPs flowing
+};
+
+[[nodiscard]] constexpr std::string_view to_string(server_state s) noexcept {
+    switch (s) {
+        case server_state::sync0: return "sync0";
+        case server_state::sync1: return "sync1";
+        case server_state::sync2: return "sync2";
+        case server_state::ready: return "ready";
+        case server_state::open: return "open";
+    }
+    return "?";
+}
+
+/// Things that happened, as bits; arcos_server::take_events() collects them.
+namespace server_event {
+inline constexpr std::uint32_t sync0 = 1u << 0;             // SYNC0 echoed
+inline constexpr std::uint32_t sync1 = 1u << 1;             // SYNC1 echoed
+inline constexpr std::uint32_t sync2 = 1u << 2;             // SYNC2 answered: handshake done
+inline constexpr std::uint32_t restart = 1u << 3;           // an out-of-order SYNC reset the handshake
+inline constexpr std::uint32_t opened = 1u << 4;            // OPEN: SIPs start
+inline constexpr std::uint32_t closed = 1u << 5;            // CLOSE: the session ended
+inline constexpr std::uint32_t watchdog_expired = 1u << 6;  // no packet for the watchdog time: stopping
+inline constexpr std::uint32_t watchdog_resumed = 1u << 7;  // packets again: set points resume
+inline constexpr std::uint32_t motors_on = 1u << 8;
+inline constexpr std::uint32_t motors_off = 1u << 9;
+inline constexpr std::uint32_t config_sent = 1u << 10;
+inline constexpr std::uint32_t output_overflow = 1u << 11;  // a packet did not fit the output queue
+}  // namespace server_event
+
+struct server_stats {
+    std::uint64_t packets = 0;           // good packets received
+    std::uint64_t sips = 0;              // SIPs queued
+    std::uint64_t ignored = 0;           // packets ignored (handshake noise, missing arguments)
+    std::uint64_t unknown = 0;           // commands not handled (62 included)
+    std::uint64_t output_dropped = 0;    // packets that did not fit the output queue
+    std::uint64_t sessions = 0;          // OPENs
+};
+
+class arcos_server {
+public:
+    static constexpr std::size_t output_capacity = 8192;
+    static constexpr std::size_t max_name = 63;
+    static constexpr std::uint8_t gripper_packet_type = 0xE0;
+    using observer_fn = void (*)(void* context, const body::arcos::client_command& c, server_state at);
+
+    explicit arcos_server(robot& bot, const server_options& o = {}) noexcept : bot_(&bot), opt_(o) {
+        const std::string_view n = o.name.substr(0, max_name);
+        for (std::size_t i = 0; i != n.size(); ++i) name_[i] = n[i] == '\0' ? '?' : n[i];
+        opt_.name = {name_.data(), n.size()};
+        cycle_ns_ = to_ns(o.cycle);
+        if (cycle_ns_ <= 0) cycle_ns_ = 100'000'000;
+        watchdog_ns_ = o.watchdog > 0 ? to_ns(o.watchdog) : 0;
+    }
+    arcos_server(const arcos_server&) = delete;
+    arcos_server& operator=(const arcos_server&) = delete;
+
+    // ------------------------------------------------------------ bytes in
+
+    /// Bytes from the client, arrived now.
+    void receive(body::arcos::byte_span bytes) noexcept {
+        decoder_.feed(bytes, now(), [this](body::arcos::packet_view p) { on_packet(p); });
+    }
+    /// receive() in the shape of a transport: takes all n bytes.
+    std::size_t write(const std::uint8_t* data, std::size_t n) noexcept {
+        if (data && n) receive({data, n});
+        return n;
+    }
+
+    // ------------------------------------------------------------ bytes out
+
+    /// Bytes queued for the client.
+    [[nodiscard]] std::size_t pending() const noexcept { return out_size_; }
+    /// The first queued bytes that lie in one piece (empty if none).
+    [[nodiscard]] body::arcos::byte_span peek() const noexcept {
+        const std::size_t first = out_size_ < output_capacity - out_head_ ? out_size_ : output_capacity - out_head_;
+        return {out_.data() + out_head_, first};
+    }
+    /// Drops the first n queued bytes (after they were sent).
+    void consume(std::size_t n) noexcept {
+        if (n > out_size_) n = out_size_;
+        out_head_ = (out_head_ + n) % output_capacity;
+        out_size_ -= n;
+        if (out_size_ == 0) out_head_ = 0;
+    }
+    /// Takes up to n queued bytes.
+    std::size_t read(std::uint8_t* out, std::size_t n) noexcept {
+        std::size_t done = 0;
+        while (done < n && out_size_ != 0) {
+            const auto chunk = peek();
+            const std::size_t k = chunk.size() < n - done ? chunk.size() : n - done;
+            for (std::size_t i = 0; i != k; ++i) out[done + i] = chunk[i];
+            consume(k);
+            done += k;
+        }
+        return done;
+    }
+
+    // ------------------------------------------------------------ time
+
+    /// Time passes: the robot moves, SIPs fall due, the watchdog counts.
+    void step(seconds dt) noexcept {
+        if (!(dt > 0) || !std::isfinite(dt) || dt > 1e6) return;
+        step_ns(to_ns(dt));
+    }
+    void step_ns(std::int64_t ns) noexcept {
+        while (ns > 0) {
+            std::int64_t chunk = ns;
+            if (state_ == server_state::open && next_sip_ns_ - now_ns_ < chunk) chunk = next_sip_ns_ - now_ns_;
+            if (watchdog_armed() && !watchdog_expired_) {
+                const std::int64_t left = last_packet_ns_ + watchdog_ns_ - now_ns_;
+                if (left > 0 && left < chunk) chunk = left;
+            }
+            if (chunk < 0) chunk = 0;
+            bot_->advance_ns(chunk);
+            now_ns_ += chunk;
+            ns -= chunk;
+            check_watchdog();
+            if (state_ == server_state::open && now_ns_ >= next_sip_ns_) {
+                send_sip();
+                next_sip_ns_ += cycle_ns_;
+            }
+        }
+        decoder_.poll(now(), [this](body::arcos::packet_view p) { on_packet(p); });
+    }
+    /// Server time, s since it was made.
+    [[nodiscard]] seconds now() const noexcept { return static_cast<double>(now_ns_) / 1e9; }
+    [[nodiscard]] std::int64_t now_ns() const noexcept { return now_ns_; }
+    /// How long until the next SIP is due (a full cycle when not open), s.
+    [[nodiscard]] seconds until_next_cycle() const noexcept {
+        const std::int64_t left = state_ == server_state::open ? next_sip_ns_ - now_ns_ : cycle_ns_;
+        return left > 0 ? static_cast<double>(left) / 1e9 : 0.0;
+    }
+    [[nodiscard]] seconds cycle() const noexcept { return static_cast<double>(cycle_ns_) / 1e9; }
+
+    // ------------------------------------------------------------ session
+
+    /// The transport lost its client: the session ends as with CLOSE, and
+    /// bytes in flight either way are dropped.
+    void disconnect() noexcept {
+        end_session();
+        decoder_.reset();
+        out_head_ = out_size_ = 0;
+    }
+
+    [[nodiscard]] server_state state() const noexcept { return state_; }
+    [[nodiscard]] bool is_open() const noexcept { return state_ == server_state::open; }
+    [[nodiscard]] bool watchdog_expired() const noexcept { return watchdog_expired_; }
+    /// The events since the last call (server_event bits).
+    std::uint32_t take_events() noexcept {
+        const std::uint32_t e = events_;
+        events_ = 0;
+        return e;
+    }
+    [[nodiscard]] const server_stats& stats() const noexcept { return stats_; }
+    [[nodiscard]] const body::arcos::decoder_stats& decoder_stats() const noexcept { return decoder_.stats(); }
+    [[nodiscard]] robot& bot() noexcept { return *bot_; }
+    [[nodiscard]] const robot& bot() const noexcept { return *bot_; }
+    [[nodiscard]] const server_options& options() const noexcept { return opt_; }
+    [[nodiscard]] std::string_view name() const noexcept { return opt_.name; }
+    [[nodiscard]] body::arcos::bumpstall_mode bumpstall() const noexcept { return bumpstall_; }
+
+    /// Called with every packet received (parsed as a command) and the
+    /// state it arrived in; for logging.
+    void set_observer(observer_fn fn, void* context) noexcept {
+        observer_ = fn;
+        observer_context_ = context;
+    }
+
+    /// The CONFIG packet as the robot would send it now.
+    [[nodiscard]] body::arcos::packet config_packet() const noexcept {
+        body::arcos::robot_config c;
+        const auto& p = bot_->params();
+        const auto& l = bot_->limits();
+        const auto& t = bot_->tops();
+        const auto u16 = [](double v) {
+            const double r = std::round(v);
+            return static_cast<std::uint16_t>(r < 0 ? 0 : (r > 65535 ? 65535 : r));
+        };
+        c.subclass = p.subclass;
+        c.serial = "SIM";
+        c.name = opt_.name;
+        c.rot_vel_top = u16(t.rot_vel * rad_to_deg);
+        c.trans_vel_top = u16(t.trans_vel * 1000.0);
+        c.rot_acc_top = u16(t.rot_acc * rad_to_deg);
+        c.trans_acc_top = u16(t.trans_acc * 1000.0);
+        const std::int64_t cycle_ms = cycle_ns_ / 1'000'000;
+        c.sip_cycle = static_cast<std::uint8_t>(cycle_ms > 255 ? 255 : cycle_ms);
+        c.has_gripper = 1;
+        c.front_sonar = 1;
+        c.rear_sonar = 1;
+        const std::int64_t wd_ms = watchdog_ns_ / 1'000'000;
+        c.watchdog = static_cast<std::uint16_t>(wd_ms > 65535 ? 65535 : wd_ms);
+        c.rot_vel_max = u16(l.rot_vel_max * rad_to_deg);
+        c.trans_vel_max = u16(l.trans_vel_max * 1000.0);
+        c.rot_accel = u16(l.rot_accel * rad_to_deg);
+        c.rot_decel = u16(l.rot_decel * rad_to_deg);
+        c.trans_accel = u16(l.trans_accel * 1000.0);
+        c.trans_decel = u16(l.trans_decel * 1000.0);
+        c.front_bumps = p.front_bumpers;
+        c.rear_bumps = p.rear_bumpers;
+        c.firmware_version = "pioneer-sim";
+        if (auto pkt = body::arcos::encode_config(c)) return *pkt;
+        c.name = "pioneer-sim";  // cannot happen with names of at most 63 characters
+        return *body::arcos::encode_config(c);
+    }
+
+private:
+    [[nodiscard]] static std::int64_t to_ns(seconds s) noexcept {
+        if (!(s > 0) || !std::isfinite(s)) return 0;
+        if (s > 1e6) s = 1e6;
+        return static_cast<std::int64_t>(std::llround(s * 1e9));
+    }
+    [[nodiscard]] bool watchdog_armed() const noexcept { return watchdog_ns_ > 0 && state_ == server_state::open; }
+
+    void check_watchdog() noexcept {
+        if (!watchdog_armed() || watchdog_expired_) return;
+        if (now_ns_ - last_packet_ns_ >= watchdog_ns_) {
+            watchdog_expired_ = true;
+            bot_->hold(true);
+            events_ |= server_event::watchdog_expired;
+        }
+    }
+
+    void on_packet(body::arcos::packet_view p) noexcept {
+        ++stats_.packets;
+        last_packet_ns_ = now_ns_;
+        if (watchdog_expired_) {
+            watchdog_expired_ = false;
+            bot_->hold(false);
+            events_ |= server_event::watchdog_resumed;
+        }
+        const body::arcos::client_command c = body::arcos::parse_command(p);
+        if (observer_) observer_(observer_context_, c, state_);
+        switch (state_) {
+            case server_state::sync0:
+            case server_state::sync1:
+            case server_state::sync2: handshake(c); return;
+            case server_state::ready:
+            case server_state::open: command(c); return;
+        }
+    }
+
+    void handshake(const body::arcos::client_command& c) noexcept {
+        if (c.number > 2) {
+            ++stats_.ignored;
+            return;
+        }
+        if (c.number == 0) {
+            if (state_ != server_state::sync0) events_ |= server_event::restart;
+            send(body::arcos::sync_echo(0));
+            state_ = server_state::sync1;
+            events_ |= server_event::sync0;
+            return;
+        }
+        const std::uint8_t expected = state_ == server_state::sync1 ? 1 : (state_ == server_state::sync2 ? 2 : 0);
+        if (c.number != expected) {
+            if (state_ != server_state::sync0) events_ |= server_event::restart;
+            state_ = server_state::sync0;
+            return;
+        }
+        if (c.number == 1) {
+            send(body::arcos::sync_echo(1));
+            state_ = server_state::sync2;
+            events_ |= server_event::sync1;
+            return;
+        }
+        const auto reply = body::arcos::encode_sync2_reply(opt_.name, bot_->params().subclass);
+        if (reply) send(*reply);
+        state_ = server_state::ready;
+        events_ |= server_event::sync2;
+    }
+
+    void command(const body::arcos::client_command& c) noexcept {
+        using body::arcos::command;
+        auto& b = *bot_;
+        const bool has = c.has_int;
+        const double v = c.value;
+        const auto need = [&]() {
+            if (!has) ++stats_.ignored;
+            return has;
+        };
+        switch (c.command()) {
+            case command::pulse:
+                if (state_ == server_state::ready) {
+                    // Before OPEN a 0 is a client starting the handshake again.
+                    state_ = server_state::sync0;
+                    handshake(c);
+                }
+                return;
+            case command::open:
+                if (state_ == server_state::ready) {
+                    state_ = server_state::open;
+                    next_sip_ns_ = now_ns_ + cycle_ns_;
+                    last_packet_ns_ = now_ns_;
+                    if (opt_.reset_odometry_on_open) b.set_odometry();
+                    ++stats_.sessions;
+                    events_ |= server_event::opened;
+                }
+                return;
+            case command::close:
+                end_session();
+                events_ |= server_event::closed;
+                return;
+            case command::enable:
+                if (!need()) return;
+                if ((c.value != 0) != b.motors_enabled()) {
+                    events_ |= c.value != 0 ? server_event::motors_on : server_event::motors_off;
+                }
+                b.enable_motors(c.value != 0);
+                return;
+            case command::seta:
+                if (need()) b.set_trans_accel(v / 1000.0);
+                return;
+            case command::setv:
+                if (need()) b.set_max_velocity(v / 1000.0);
+                return;
+            case command::seto: {
+                const auto p = body::arcos::seto_pose(c);
+                b.set_odometry({p.x / 1000.0, p.y / 1000.0, p.th * deg_to_rad});
+                return;
+            }
+            case command::move:
+                if (need()) b.move_by(v / 1000.0);
+                return;
+            case command::rotate:
+            case command::rvel:
+                if (need()) b.set_rot_velocity(v * deg_to_rad);
+                return;
+            case command::setrv:
+                if (need()) b.set_max_rot_velocity(v * deg_to_rad);
+                return;
+            case command::vel:
+                if (need()) b.set_velocity(v / 1000.0);
+                return;
+            case command::head:
+                if (need()) b.set_heading(v * deg_to_rad);
+                return;
+            case command::dhead:
+                if (need()) b.turn_by(v * deg_to_rad);
+                return;
+            case command::dchead:
+                if (need()) {
+                    const double base = b.rotation() == rotation_mode::heading && !b.wheel_mode() ? b.heading_target()
+                                                                                                 : b.odometry().th;
+                    b.set_heading(base + v * deg_to_rad);
+                }
+                return;
+            case command::config:
+                send(config_packet());
+                events_ |= server_event::config_sent;
+                return;
+            case command::setra:
+                if (need()) b.set_rot_accel(v * deg_to_rad);
+                return;
+            case command::sonar:
+                if (need()) b.set_sonar(c.value != 0);
+                return;
+            case command::stop: b.stop(); return;
+            case command::e_stop: b.e_stop(); return;
+            case command::digout:
+                if (need()) {
+                    const auto bits = static_cast<std::uint16_t>(c.value);
+                    b.set_digout(static_cast<std::uint8_t>(bits >> 8), static_cast<std::uint8_t>(bits & 0xFF));
+                }
+                return;
+            case command::vel2:
+                if (const auto w = body::arcos::vel2_of(c, b.params().vel2_divisor)) {
+                    b.set_wheel_velocities(w->left / 1000.0, w->right / 1000.0);
+                } else {
+                    ++stats_.ignored;
+                }
+                return;
+            case command::gripper:
+                if (!need()) return;
+                if ((c.value >= 1 && c.value <= 8) || c.value == 15 || c.value == 16 || c.value == 17) {
+                    b.gripper(static_cast<body::arcos::gripper_command>(c.value));
+                } else {
+                    ++stats_.ignored;
+                }
+                return;
+            case command::gripperval:
+                if (need()) b.gripper_value(c.value);
+                return;
+            case command::griprequest:
+                if (!need()) return;
+                grip_packets_ = c.value >= 2;
+                if (c.value == 1) send_gripper_packet();
+                return;
+            case command::bumpstall:
+                if (need() && c.value >= 0 && c.value <= 3) bumpstall_ = static_cast<body::arcos::bumpstall_mode>(c.value);
+                return;
+            case command::sim_set_pose:
+                if (const auto p = body::arcos::sim_set_pose_of(c)) {
+                    b.set_true_pose({p->x / 1000.0, p->y / 1000.0, p->th * deg_to_rad});
+                } else {
+                    ++stats_.ignored;
+                }
+                return;
+            case command::sim_reset:
+                b.set_true_pose(b.world_map().start);
+                b.set_odometry();
+                return;
+            case command::battest:
+                if (need()) b.set_battery_override(c.value > 0 ? v / 10.0 : 0.0);
+                return;
+            default: ++stats_.unknown; return;
+        }
+    }
+
+    void end_session() noexcept {
+        state_ = server_state::sync0;
+        auto& b = *bot_;
+        b.enable_motors(false);
+        b.hold(false);
+        b.reset_limits();
+        b.set_sonar(true);
+        watchdog_expired_ = false;
+        grip_packets_ = false;
+        bumpstall_ = body::arcos::bumpstall_mode::both;
+        sonar_cursor_ = 0;
+    }
+
+    void send_sip() noexcept {
+        auto& b = *bot_;
+        b.update_sonar();
+        std::array<body::arcos::sonar_out, robot::max_sonar> list{};
+        std::size_t n = 0;
+        const std::size_t count = b.sonar_count();
+        if (b.sonar_on() && count != 0) {
+            for (std::size_t k = 0; k != count; ++k) {
+                const std::size_t i = (sonar_cursor_ + k) % count;
+                list[n++] = {static_cast<std::uint8_t>(i), b.sonar_range(i)};
+            }
+        }
+        const auto e = body::arcos::encode_sip(b.report(), b.params(), {list.data(), n}, opt_.layout, opt_.sip_limit);
+        if (e.pkt.empty()) return;
+        send(e.pkt);
+        ++stats_.sips;
+        if (count != 0) sonar_cursor_ = (sonar_cursor_ + e.sonar_sent) % count;
+        if (grip_packets_) send_gripper_packet();
+    }
+
+    void send_gripper_packet() noexcept {
+        const auto p = body::arcos::packet_writer{gripper_packet_type}
+                           .u8(1)  // gripper type: user I/O (the DIGIN bits of the SIP)
+                           .u8(bot_->digin_bits())
+                           .u8(bot_->grasp_time())
+                           .finish();
+        if (p) send(*p);
+    }
+
+    void send(const body::arcos::packet& p) noexcept {
+        const auto w = p.wire();
+        if (w.size() > output_capacity - out_size_) {
+            ++stats_.output_dropped;
+            events_ |= server_event::output_overflow;
+            return;
+        }
+        std::size_t tail = (out_head_ + out_size_) % output_capacity;
+        for (const std::uint8_t byte : w) {
+            out_[tail] = byte;
+            tail = (tail + 1) % output_capacity;
+        }
+        out_size_ += w.size();
+    }
+
+    robot* bot_;
+    server_options opt_;
+    std::array<char, max_name + 1> name_{};
+    std::int64_t cycle_ns_ = 100'000'000;
+    std::int64_t watchdog_ns_ = 2'000'000'000;
+
+    server_state state_ = server_state::sync0;
+    std::int64_t now_ns_ = 0;
+    std::int64_t next_sip_ns_ = 0;
+    std::int64_t last_packet_ns_ = 0;
+    bool watchdog_expired_ = false;
+    bool grip_packets_ = false;
+    body::arcos::bumpstall_mode bumpstall_ = body::arcos::bumpstall_mode::both;
+    std::size_t sonar_cursor_ = 0;
+    std::uint32_t events_ = 0;
+    server_stats stats_{};
+    observer_fn observer_ = nullptr;
+    void* observer_context_ = nullptr;
+
+    body::arcos::decoder decoder_{};
+    std::array<std::uint8_t, output_capacity> out_{};
+    std::size_t out_head_ = 0;
+    std::size_t out_size_ = 0;
+};
+
+}  // namespace borg::sim

@@ -1,0 +1,61 @@
+# tests/sim: the simulated Pioneer 3-DX of include/borg/sim and the
+# pioneer-sim program: world files, kinematics, walls, sonar, gripper, the
+# ARCOS server byte by byte on simulated time, the in-process link, and
+# the TCP server over loopback in real time (bounded by timeouts).
+find_package(Threads REQUIRED)
+
+borg_add_doctest(test_sim
+  SOURCES
+    test_world.cpp
+    test_kinematics.cpp
+    test_sensors.cpp
+    test_server.cpp
+    test_link.cpp
+  LABELS body
+  LIBRARIES Threads::Threads)
+target_compile_definitions(test_sim PRIVATE BORG_SIM_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds"
+  _GLIBCXX_ASSERTIONS)  # bounds-checked std::array and std::span
+set_tests_properties(test_sim PROPERTIES TIMEOUT 120)
+
+# The core builds for firmware-like targets (no exceptions, no RTTI) and,
+# outside the sanitizer builds, allocates nothing over whole sessions.
+add_executable(test_sim_no_exceptions no_exceptions.cpp)
+target_link_libraries(test_sim_no_exceptions PRIVATE borg::borg)
+target_compile_options(test_sim_no_exceptions PRIVATE ${BORG_WARNINGS} -fno-exceptions -fno-rtti)
+if(NOT BORG_SANITIZE)
+  target_compile_definitions(test_sim_no_exceptions PRIVATE BORG_COUNT_ALLOCATIONS)
+  target_link_options(test_sim_no_exceptions PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+endif()
+add_test(NAME test_sim_no_exceptions COMMAND test_sim_no_exceptions)
+set_tests_properties(test_sim_no_exceptions PROPERTIES LABELS body)
+
+borg_add_doctest(test_sim_tcp SOURCES test_tcp.cpp LABELS body LIBRARIES Threads::Threads)
+set_tests_properties(test_sim_tcp PROPERTIES TIMEOUT 60)
+
+# The program: bad arguments are refused with a clear message; a good run
+# listens, and SIGINT stops it cleanly.
+if(TARGET pioneer-sim)
+  function(borg_sim_cli_test name regex)
+    add_test(NAME sim.cli.${name} COMMAND pioneer-sim ${ARGN})
+    set_tests_properties(sim.cli.${name} PROPERTIES LABELS body TIMEOUT 20 PASS_REGULAR_EXPRESSION "${regex}")
+  endfunction()
+  borg_sim_cli_test(port_range "--port: 70000 is not in the range 0 to 65535" --port 70000)
+  borg_sim_cli_test(port_word "--port: 'http' is not a whole number" --port http)
+  borg_sim_cli_test(bind "not a numeric IPv4 or IPv6 address" --bind example.org)
+  borg_sim_cli_test(cycle "--cycle-ms: 5 is not in the range 10 to 255" --cycle-ms 5)
+  borg_sim_cli_test(seed "Could not convert: --seed = abc" --seed abc)
+  borg_sim_cli_test(world_missing "--world: File does not exist: no-such.world" --world no-such.world)
+  borg_sim_cli_test(world_broken "broken.world:4: 'wall' takes 4 numbers"
+    --world ${CMAKE_CURRENT_SOURCE_DIR}/worlds/broken.world)
+  borg_sim_cli_test(extra "The following argument was not expected: extra" extra)
+  borg_sim_cli_test(help "--cycle-ms" --help)
+
+  find_program(BORG_TIMEOUT_PROGRAM timeout)
+  if(BORG_TIMEOUT_PROGRAM)
+    add_test(NAME sim.cli.runs_and_stops
+      COMMAND ${BORG_TIMEOUT_PROGRAM} --signal=INT 2 $<TARGET_FILE:pioneer-sim>
+              --port 0 --world ${PROJECT_SOURCE_DIR}/sim/worlds/apartment.world)
+    set_tests_properties(sim.cli.runs_and_stops PROPERTIES LABELS body TIMEOUT 20
+      PASS_REGULAR_EXPRESSION "world 'apartment' from [^\n]*: [0-9]+ walls, 4 locations, 1 object.*listening on 127\\.0\\.0\\.1:[0-9]+.*stopped")
+  endif()
+endif()
