@@ -1,0 +1,181 @@
+// borg/body/body_controller.hpp - the body behaviors drive: its Pioneers,
+// their merged commands, their state in memory.
+//
+//   borg::body::pioneer_connection robot{std::move(*tcp), {.enable_motors = true}};
+//   robot.connect();
+//   borg::body::body_controller body{robot};
+//   borg::executive<my::root, decltype(body)> exec{body};
+//   for (;;) { body.update(now, exec.memory()); exec.tick(now); }
+//
+//   // in an implementation's update(ctx):
+//   auto& pioneer = ctx.body().pioneer(0);
+//   pioneer.act(MOVEFORWARD, 0.3);         // the architecture's pioneer.do(MOVEFORWARD, speed)
+//   pioneer.set_velocity(0.2, 0.1);        // m/s, rad/s
+//
+// `do` is a C++ keyword: the architecture's `pioneer.do(action, value)` is
+// `pioneer.act(action, value)` here (MOVEFORWARD, MOVEBACKWARD, TURNLEFT,
+// TURNRIGHT, STOP, E_STOP, HEADING, OPEN, CLOSE, LIFT_UP, LIFT_DOWN, ...;
+// see pioneer_commands.hpp). Every request of every behavior during a cycle
+// is merged, the latest per channel winning, and goes out once per robot
+// cycle (100 ms) from update(), with the keep-alive the robot's watchdog
+// needs. E_STOP alone goes out at once. update() does all the I/O and never
+// blocks.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+
+#include "borg/body/arcos/commands.hpp"
+#include "borg/body/arcos/robot_params.hpp"
+#include "borg/body/pioneer_commands.hpp"
+#include "borg/body/pioneer_connection.hpp"
+#include "borg/body/robot_memory.hpp"
+#include "borg/body/transport.hpp"
+#include "borg/time.hpp"
+
+namespace borg::body {
+
+/// One Pioneer as behaviors see it: requests go into its merger; update()
+/// sends them. A unit without a connection (pioneer(i) for an i the body
+/// does not have) takes every request and does nothing.
+template <transport Transport>
+class pioneer_unit {
+public:
+    using connection_type = pioneer_connection<Transport>;
+
+    pioneer_unit() noexcept = default;
+    explicit pioneer_unit(connection_type& c, const command_options& o = {}) noexcept : conn_(&c), commands_(o) {}
+
+    // ------------------------------------------------------------ requests (merged per cycle)
+
+    /// The architecture's pioneer.do(action, value): value in m/s, rad/s or rad.
+    bool act(pioneer_action a, double value = command_merger::none) noexcept {
+        if (a == pioneer_action::e_stop) {
+            e_stop();
+            return true;
+        }
+        return commands_.act(a, value);
+    }
+    /// Translation m/s and rotation rad/s.
+    void set_velocity(double v, double w) noexcept { commands_.set_velocity(v, w); }
+    void set_translation(double v) noexcept { commands_.set_translation(v); }
+    void set_rotation(double w) noexcept { commands_.set_rotation(w); }
+    /// Absolute heading, rad, in the odometry frame.
+    void set_heading(double th) noexcept { commands_.set_heading(th); }
+    /// Wheel speeds, m/s.
+    void set_wheels(double left, double right) noexcept { commands_.set_wheels(left, right); }
+    void gripper(gripper_request g) noexcept { commands_.gripper(g); }
+    void enable_motors(bool on) noexcept { commands_.enable_motors(on); }
+    /// Translation and rotation 0, and STOP, with the next cycle.
+    void stop() noexcept { commands_.stop(); }
+    /// E_STOP now (not merged, not waiting for the cycle).
+    void e_stop() noexcept {
+        commands_.e_stop();
+        if (conn_ && conn_->session_open()) {
+            commands_.emit(last_now_, params(), [this](const arcos::packet& p) { conn_->send(p); });
+        }
+    }
+
+    // ------------------------------------------------------------ state
+
+    [[nodiscard]] const pioneer_state& state() const noexcept { return conn_ ? conn_->state() : empty_state(); }
+    [[nodiscard]] link_status status() const noexcept { return conn_ ? conn_->status() : link_status::idle; }
+    [[nodiscard]] bool connected() const noexcept { return conn_ && conn_->connected(); }
+    [[nodiscard]] bool exists() const noexcept { return conn_ != nullptr; }
+    [[nodiscard]] connection_type* connection() noexcept { return conn_; }
+    [[nodiscard]] const command_merger& commands() const noexcept { return commands_; }
+    [[nodiscard]] const arcos::robot_params& params() const noexcept {
+        return conn_ && conn_->params() ? *conn_->params() : arcos::p3dx_sh;
+    }
+    /// Packets the merger sent in the last cycles (since construction).
+    [[nodiscard]] std::uint64_t packets_sent() const noexcept { return packets_sent_; }
+
+    // ------------------------------------------------------------ I/O
+
+    /// The connection's update, then the merged requests if a cycle is due.
+    /// Returns the SIPs decoded.
+    std::size_t update(seconds now) noexcept {
+        last_now_ = now;
+        if (!conn_) return 0;
+        const std::size_t sips = conn_->update(now);
+        const link_status st = conn_->status();
+        if (st == link_status::sip_lost && last_status_ == link_status::connected) commands_.robot_was_stopped(now);
+        if (st == link_status::connected && last_status_ != link_status::connected &&
+            last_status_ != link_status::sip_lost) {
+            commands_.new_session();
+            if (const auto c = conn_->config(); c && c->sip_cycle >= 10) commands_.set_cycle(c->sip_cycle / 1000.0);
+        }
+        last_status_ = st;
+        if (st == link_status::connected && commands_.due(now)) {
+            packets_sent_ += static_cast<std::uint64_t>(
+                commands_.emit(now, params(), [this](const arcos::packet& p) { conn_->send(p); }));
+        }
+        return sips;
+    }
+
+private:
+    static const pioneer_state& empty_state() noexcept {
+        static const pioneer_state s{};
+        return s;
+    }
+
+    connection_type* conn_ = nullptr;
+    command_merger commands_{};
+    link_status last_status_ = link_status::idle;
+    seconds last_now_ = 0;
+    std::uint64_t packets_sent_ = 0;
+};
+
+/// The body of N Pioneers on transports of one type.
+template <transport Transport, std::size_t N = 1>
+class body_controller {
+public:
+    using pioneer_type = pioneer_unit<Transport>;
+    static constexpr std::size_t size = N;
+
+    template <class... C>
+        requires(sizeof...(C) + 1 == N)
+    explicit body_controller(pioneer_connection<Transport>& first, C&... rest) noexcept
+        : units_{pioneer_type{first}, pioneer_type{rest}...} {}
+
+    template <class... C>
+        requires(sizeof...(C) + 1 == N)
+    body_controller(const command_options& o, pioneer_connection<Transport>& first, C&... rest) noexcept
+        : units_{pioneer_type{first, o}, pioneer_type{rest, o}...} {}
+
+    /// The architecture's self.body.pioneer(i); an i out of range gives a
+    /// unit that does nothing.
+    [[nodiscard]] pioneer_type& pioneer(std::size_t i = 0) noexcept { return i < N ? units_[i] : nowhere_; }
+    [[nodiscard]] const pioneer_type& pioneer(std::size_t i = 0) const noexcept { return i < N ? units_[i] : nowhere_; }
+
+    /// Reads and decodes what arrived, sends the merged requests when due.
+    /// Never blocks. Returns the SIPs decoded (all units).
+    std::size_t update(seconds now) noexcept {
+        std::size_t sips = 0;
+        for (auto& u : units_) sips += u.update(now);
+        return sips;
+    }
+    /// update(now), then the state of pioneer(0) into memory: every key
+    /// after a SIP, robot.connected on every call.
+    template <class Memory>
+    std::size_t update(seconds now, Memory& memory) noexcept {
+        const std::size_t before_sips = units_[0].state().sips;
+        const std::size_t sips = update(now);
+        if (units_[0].state().sips != before_sips) {
+            write_robot_state(memory, units_[0].state(), now);
+        } else {
+            write_connection_state(memory, units_[0].state(), now);
+        }
+        return sips;
+    }
+
+private:
+    std::array<pioneer_type, N> units_;
+    pioneer_type nowhere_{};
+};
+
+template <transport Transport>
+body_controller(pioneer_connection<Transport>&) -> body_controller<Transport, 1>;
+
+}  // namespace borg::body

@@ -1,0 +1,564 @@
+// borg/body/pioneer_connection.hpp - one ARCOS session with a Pioneer: the
+// handshake, the SIP stream decoded into a robot state, the loss of SIPs,
+// and the goodbye.
+//
+//   auto tcp = borg::body::tcp_client::connect("127.0.0.1", 8101);
+//   if (!tcp) die(tcp.error());
+//   borg::body::pioneer_connection robot{std::move(*tcp), {.enable_motors = true}};
+//   if (!robot.connect()) die(robot.error());   // "cannot connect to 127.0.0.1:8101: no answer to SYNC0 after 5 tries"
+//   for (;;) { robot.update(now()); use(robot.state().pose.x); }   // never blocks
+//   robot.disconnect();                                           // ENABLE 0, CLOSE
+//
+// The handshake, as ARIA's client does it:
+// - SYNC0, SYNC1, SYNC2 in turn, each waiting up to `sync_timeout` (1 s)
+//   for its echo. An unanswered step is a try; the handshake starts again
+//   from SYNC0, and after `max_tries` (5) tries it fails with
+//   "no answer to SYNC<n> after <k> tries". A reply with the wrong number
+//   starts it again from SYNC0 (a late duplicate of the previous step's
+//   echo is ignored rather than taken for a wrong reply). A SIP means the
+//   robot was left open by an earlier client: CLOSE is sent, the bytes that
+//   still arrive are dropped for `close_drain` s, and the handshake starts
+//   over. After `max_restarts` restarts it fails.
+// - The SYNC2 reply names the robot, its class and its subclass; the
+//   subclass (lower-cased) picks the robot parameters (arcos::find_params;
+//   `fallback_params` for an unknown one, else the connection is refused).
+// - OPEN; then, with `request_config`, CONFIG every 0.2 s until the 0x20
+//   packet comes or 1 s passed; then connected, and with `enable_motors`
+//   ENABLE 1.
+// - The whole handshake is bounded by `connect_timeout`.
+// Time is the caller's: update(now) and start(now) take it, connect() reads
+// a clock callable (a monotonic clock by default) and calls an idle
+// callable between polls (waiting on the transport by default; a test on
+// simulated time steps its simulator there).
+//
+// Once connected, every SIP is decoded (arcos::decode_sip) into state(),
+// with the odometry unwrapped (arcos::odometry). No SIP for `sip_timeout`
+// (2 s) makes the status sip_lost, with a message, and the motors are told
+// to stop (STOP, VEL 0, RVEL 0) if the link still takes writes; SIPs that
+// come back make it connected again. A transport that closes makes it
+// closed. disconnect() sends ENABLE 0 and CLOSE and closes the transport.
+//
+// Nothing allocates after construction; nothing throws.
+#pragma once
+
+#include <array>
+#include <chrono>
+#include <cstddef>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <thread>
+#include <utility>
+
+#include "borg/body/arcos/commands.hpp"
+#include "borg/body/arcos/config_packet.hpp"
+#include "borg/body/arcos/decoder.hpp"
+#include "borg/body/arcos/identity.hpp"
+#include "borg/body/arcos/odometry.hpp"
+#include "borg/body/arcos/packet.hpp"
+#include "borg/body/arcos/robot_params.hpp"
+#include "borg/body/arcos/sip.hpp"
+#include "borg/body/transport.hpp"
+#include "borg/time.hpp"
+
+namespace borg::body {
+
+/// A monotonic clock in seconds: the default clock of connect().
+struct steady_clock_seconds {
+    [[nodiscard]] seconds operator()() const noexcept {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+    }
+};
+
+struct connection_options {
+    seconds sync_timeout = 1.0;      // each SYNC step waits this long for its echo
+    int max_tries = 5;               // unanswered SYNC steps before giving up
+    int max_restarts = 10;           // wrong replies and left-open robots before giving up
+    seconds connect_timeout = 15.0;  // the whole handshake
+    seconds close_drain = 0.3;       // after CLOSE to a robot left open: bytes dropped this long
+    bool request_config = true;      // ask for the CONFIG packet after OPEN
+    seconds config_interval = 0.2;   // CONFIG re-sent this often ...
+    seconds config_timeout = 1.0;    // ... until this long after OPEN
+    bool enable_motors = false;      // ENABLE 1 once connected
+    seconds sip_timeout = 2.0;       // no SIP this long: sip_lost, motors stopped
+    /// The parameters for a subclass find_params does not know (nullptr: refuse the robot).
+    const arcos::robot_params* fallback_params = nullptr;
+};
+
+enum class link_status : std::uint8_t {
+    idle,        // not started
+    connecting,  // handshake under way
+    connected,   // SIPs flowing
+    sip_lost,    // connected, but no SIP for sip_timeout; the motors were told to stop
+    failed,      // the handshake failed: error() says why
+    closed,      // disconnected, or the transport closed
+};
+
+[[nodiscard]] constexpr std::string_view to_string(link_status s) noexcept {
+    switch (s) {
+        case link_status::idle: return "idle";
+        case link_status::connecting: return "connecting";
+        case link_status::connected: return "connected";
+        case link_status::sip_lost: return "sip_lost";
+        case link_status::failed: return "failed";
+        case link_status::closed: return "closed";
+    }
+    return "?";
+}
+
+/// Where the handshake is.
+enum class handshake_phase : std::uint8_t { none, sync0, sync1, sync2, closing, config, done };
+
+/// What the robot's SIPs said, in SI units.
+struct pioneer_state {
+    bool connected = false;            // status connected (not lost, not closed)
+    arcos::robot_state sip{};          // the last SIP, decoded (x/y there wrap; use pose)
+    arcos::pose pose{};                // m, m, rad: the odometry, unwrapped
+    double total_rotation = 0;         // rad, whole turns counted
+    std::uint64_t sips = 0;            // SIPs decoded since the session opened
+    seconds last_sip_at = never;       // the caller's time of the last SIP
+    const arcos::robot_params* params = nullptr;
+};
+
+struct connection_stats {
+    std::uint64_t packets_sent = 0;
+    std::uint64_t bytes_sent = 0;
+    std::uint64_t packets_dropped = 0;   // did not fit the output buffer
+    std::uint64_t sync_tries = 0;        // unanswered SYNC steps
+    std::uint64_t restarts = 0;          // wrong replies and left-open robots
+    std::uint64_t left_open_closes = 0;  // CLOSEs sent to a robot left open
+    std::uint64_t config_packets = 0;
+    std::uint64_t bad_sips = 0;          // SIPs too short to decode
+    std::uint64_t sip_losses = 0;        // times the SIPs stopped for sip_timeout
+    std::uint64_t motor_stops = 0;       // times STOP, VEL 0, RVEL 0 were sent for a loss
+    /// Packets sent, by command number.
+    std::array<std::uint32_t, 256> sent{};
+    [[nodiscard]] std::uint32_t sent_of(arcos::command c) const noexcept { return sent[static_cast<std::uint8_t>(c)]; }
+};
+
+template <transport Transport>
+class pioneer_connection {
+public:
+    static constexpr std::size_t output_capacity = 4096;
+
+    explicit pioneer_connection(Transport t, const connection_options& o = {}) noexcept
+        : transport_(std::move(t)), opt_(o) {
+        describe_.assign(transport_.describe());
+    }
+    pioneer_connection(const pioneer_connection&) = delete;
+    pioneer_connection& operator=(const pioneer_connection&) = delete;
+
+    // ------------------------------------------------------------ connecting
+
+    /// Starts the handshake at `now` (non-blocking; update() carries it on).
+    void start(seconds now) noexcept {
+        status_ = link_status::connecting;
+        error_.clear();
+        message_.format("connecting to %s", describe_.c_str());
+        tries_ = 0;
+        restarts_ = 0;
+        connect_deadline_ = now + opt_.connect_timeout;
+        decoder_.reset();
+        state_ = {};
+        odometry_.reset();
+        config_.reset();
+        params_ = nullptr;
+        if (!transport_.is_open()) {
+            fail("the link is closed (%s)", str(transport_.last_error()));
+            return;
+        }
+        send_sync(0, now);
+    }
+
+    /// The whole handshake, blocking but bounded (connect_timeout): reads
+    /// `clock()` for the time and calls `idle()` between polls. True once connected.
+    template <class Clock, class Idle>
+    bool connect(Clock&& clock, Idle&& idle) {
+        start(clock());
+        std::uint64_t spins = 0;
+        while (status_ == link_status::connecting) {
+            idle();
+            update(clock());
+            if (++spins > 100'000'000) {
+                fail("the clock did not advance");
+                break;
+            }
+        }
+        return status_ == link_status::connected;
+    }
+    /// connect() on `clock`, waiting on the transport between polls.
+    template <class Clock = steady_clock_seconds>
+    bool connect(Clock&& clock = {}) {
+        return connect(clock, [this] { wait_a_little(); });
+    }
+
+    // ------------------------------------------------------------ running
+
+    /// Sends what is queued, reads and decodes what arrived, runs the
+    /// handshake's and the SIP watch's timers. Never blocks. Returns the
+    /// number of SIPs decoded.
+    std::size_t update(seconds now) noexcept {
+        new_sips_ = 0;
+        now_ = now;
+        flush();
+        std::array<std::uint8_t, 512> buf{};
+        for (int i = 0; i != 64 && transport_.is_open(); ++i) {
+            const std::size_t n = transport_.read(buf.data(), buf.size());
+            if (n == 0) break;
+            decoder_.feed(arcos::byte_span{buf.data(), n}, now, [this](arcos::packet_view p) { on_packet(p); });
+        }
+        decoder_.poll(now, [this](arcos::packet_view p) { on_packet(p); });
+        if (!transport_.is_open()) on_transport_closed();
+        timers(now);
+        flush();
+        state_.connected = status_ == link_status::connected;
+        return new_sips_;
+    }
+
+    /// Queues a packet for the robot and sends what the link takes now.
+    /// False if the link is closed or the output buffer is full.
+    bool send(const arcos::packet& p) noexcept {
+        if (!transport_.is_open() || p.empty()) return false;
+        const auto w = p.wire();
+        if (w.size() > output_capacity - out_size_) {
+            ++stats_.packets_dropped;
+            return false;
+        }
+        std::size_t tail = (out_head_ + out_size_) % output_capacity;
+        for (const std::uint8_t b : w) {
+            out_[tail] = b;
+            tail = (tail + 1) % output_capacity;
+        }
+        out_size_ += w.size();
+        ++stats_.packets_sent;
+        stats_.bytes_sent += w.size();
+        ++stats_.sent[p.type()];
+        flush();
+        return true;
+    }
+
+    /// Tells the motors to stop: STOP, VEL 0, RVEL 0 (what a lost link gets).
+    void stop_motors() noexcept {
+        send(arcos::cmd::stop());
+        send(arcos::cmd::vel(0));
+        send(arcos::cmd::rvel(0));
+    }
+
+    /// Ends the session: ENABLE 0 and CLOSE (as ARIA sends them), then
+    /// closes the transport.
+    void disconnect() noexcept {
+        if (transport_.is_open()) {
+            if (status_ == link_status::connected || status_ == link_status::sip_lost ||
+                (status_ == link_status::connecting && phase_ == handshake_phase::config)) {
+                send(arcos::cmd::enable(false));
+                send(arcos::command_packet(arcos::command::close, 1));
+            }
+            flush();
+            transport_.close();
+        }
+        if (status_ != link_status::failed) {
+            message_.format("disconnected from %s", describe_.c_str());
+            status_ = link_status::closed;
+        }
+        phase_ = handshake_phase::none;
+        state_.connected = false;
+    }
+
+    // ------------------------------------------------------------ state
+
+    [[nodiscard]] link_status status() const noexcept { return status_; }
+    [[nodiscard]] bool connected() const noexcept { return status_ == link_status::connected; }
+    /// Sending makes sense (connected, or lost but the link is up).
+    [[nodiscard]] bool session_open() const noexcept {
+        return (status_ == link_status::connected || status_ == link_status::sip_lost) && transport_.is_open();
+    }
+    [[nodiscard]] handshake_phase phase() const noexcept { return phase_; }
+    /// Why connecting failed: "cannot connect to <describe()>: ..." ("" if it did not).
+    [[nodiscard]] std::string_view error() const noexcept { return error_; }
+    /// The latest thing worth telling a person (connected, SIPs lost, resumed, link closed, ...).
+    [[nodiscard]] std::string_view message() const noexcept { return message_; }
+    [[nodiscard]] const pioneer_state& state() const noexcept { return state_; }
+    /// The robot's parameters, picked by its subclass (nullptr before SYNC2).
+    [[nodiscard]] const arcos::robot_params* params() const noexcept { return params_; }
+    [[nodiscard]] std::string_view robot_name() const noexcept { return name_; }
+    [[nodiscard]] std::string_view robot_class() const noexcept { return class_; }
+    [[nodiscard]] std::string_view robot_subclass() const noexcept { return subclass_; }
+    /// The CONFIG packet, if one came.
+    [[nodiscard]] std::optional<arcos::robot_config> config() const noexcept {
+        if (!config_) return std::nullopt;
+        return arcos::parse_config(config_->view());
+    }
+    [[nodiscard]] const connection_stats& stats() const noexcept { return stats_; }
+    [[nodiscard]] const arcos::decoder_stats& decoder_stats() const noexcept { return decoder_.stats(); }
+    [[nodiscard]] Transport& transport() noexcept { return transport_; }
+    [[nodiscard]] const Transport& transport() const noexcept { return transport_; }
+    [[nodiscard]] std::string_view describe() const noexcept { return describe_; }
+    [[nodiscard]] const connection_options& options() const noexcept { return opt_; }
+    /// Bytes waiting to be sent.
+    [[nodiscard]] std::size_t pending_output() const noexcept { return out_size_; }
+    /// SIPs decoded in the last update().
+    [[nodiscard]] std::size_t new_sips() const noexcept { return new_sips_; }
+
+private:
+    static const char* str(std::string_view s) noexcept { return s.empty() ? "" : s.data(); }
+
+    void wait_a_little() noexcept {
+        if constexpr (waitable_transport<Transport>) {
+            transport_.wait_readable(0.01);
+        } else {
+            std::this_thread::sleep_for(std::chrono::milliseconds(1));
+        }
+    }
+
+    void flush() noexcept {
+        while (out_size_ != 0 && transport_.is_open()) {
+            const std::size_t first = out_size_ < output_capacity - out_head_ ? out_size_ : output_capacity - out_head_;
+            const std::size_t n = transport_.write(out_.data() + out_head_, first);
+            out_head_ = (out_head_ + n) % output_capacity;
+            out_size_ -= n;
+            if (n < first) break;
+        }
+        if (!transport_.is_open()) out_head_ = out_size_ = 0;
+    }
+
+    template <class... A>
+    void fail(const char* fmt, A... args) noexcept {
+        text<200> why;
+        if constexpr (sizeof...(A) == 0) {
+            why.assign(fmt);
+        } else {
+            why.format(fmt, args...);
+        }
+        error_.format("cannot connect to %s: %s", describe_.c_str(), why.c_str());
+        message_ = error_;
+        status_ = link_status::failed;
+        phase_ = handshake_phase::none;
+    }
+
+    void send_sync(int k, seconds now) noexcept {
+        phase_ = k == 0 ? handshake_phase::sync0 : (k == 1 ? handshake_phase::sync1 : handshake_phase::sync2);
+        send(k == 0 ? arcos::cmd::sync0() : (k == 1 ? arcos::cmd::sync1() : arcos::cmd::sync2()));
+        phase_deadline_ = now + opt_.sync_timeout;
+    }
+
+    [[nodiscard]] int sync_step() const noexcept {
+        return phase_ == handshake_phase::sync0 ? 0 : (phase_ == handshake_phase::sync1 ? 1 : 2);
+    }
+
+    /// A restart (wrong reply or left-open robot); false if there were too many.
+    bool count_restart(std::uint8_t got) noexcept {
+        ++stats_.restarts;
+        if (++restarts_ > opt_.max_restarts) {
+            fail("the handshake kept starting over (%d times; last reply: packet type 0x%02X while waiting for the "
+                 "echo of SYNC%d)",
+                 restarts_ - 1, static_cast<unsigned>(got), sync_step());
+            return false;
+        }
+        return true;
+    }
+
+    void on_packet(arcos::packet_view p) noexcept {
+        switch (phase_) {
+            case handshake_phase::sync0:
+            case handshake_phase::sync1:
+            case handshake_phase::sync2: on_handshake_packet(p); return;
+            case handshake_phase::closing: return;  // what a left-open robot still sends
+            case handshake_phase::config:
+            case handshake_phase::done: on_session_packet(p); return;
+            case handshake_phase::none: return;
+        }
+    }
+
+    void on_handshake_packet(arcos::packet_view p) noexcept {
+        const int k = sync_step();
+        const std::uint8_t type = p.type();
+        if (type == k) {
+            if (k < 2) {
+                send_sync(k + 1, now_);
+            } else {
+                on_sync2_reply(p);
+            }
+            return;
+        }
+        if (arcos::is_sip_type(type)) {
+            // The robot is still open from an earlier client.
+            if (!count_restart(type)) return;
+            ++stats_.left_open_closes;
+            send(arcos::command_packet(arcos::command::close, 1));
+            phase_ = handshake_phase::closing;
+            phase_deadline_ = now_ + opt_.close_drain;
+            message_.format("%s was left open by an earlier client: CLOSE sent, starting over", describe_.c_str());
+            return;
+        }
+        if (k > 0 && type == k - 1 && p.data().empty()) return;  // a late duplicate echo of the previous step
+        if (!count_restart(type)) return;
+        send_sync(0, now_);
+    }
+
+    void on_sync2_reply(arcos::packet_view p) noexcept {
+        const auto who = arcos::parse_sync2_reply(p);
+        if (!who) {
+            if (count_restart(p.type())) send_sync(0, now_);
+            return;
+        }
+        name_.assign(who->name);
+        class_.assign(who->robot_class);
+        subclass_.clear();
+        for (const char c : who->subclass) {
+            const char l = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
+            subclass_.append(std::string_view{&l, 1});
+        }
+        params_ = arcos::find_params(subclass_.view());
+        if (!params_) params_ = opt_.fallback_params;
+        if (!params_) {
+            fail("no parameters for robot subclass '%s' (robot '%s', class '%s')", subclass_.c_str(), name_.c_str(),
+                 class_.c_str());
+            return;
+        }
+        state_.params = params_;
+        send(arcos::cmd::open());
+        if (opt_.request_config) {
+            phase_ = handshake_phase::config;
+            send(arcos::cmd::config());
+            next_config_at_ = now_ + opt_.config_interval;
+            phase_deadline_ = now_ + opt_.config_timeout;
+        } else {
+            finish_connect();
+        }
+    }
+
+    void finish_connect() noexcept {
+        phase_ = handshake_phase::done;
+        status_ = link_status::connected;
+        connected_at_ = now_;
+        message_.format("connected to %s: %s (%s %s)", describe_.c_str(), name_.c_str(), class_.c_str(),
+                        subclass_.c_str());
+        if (opt_.enable_motors) send(arcos::cmd::enable(true));
+    }
+
+    void on_session_packet(arcos::packet_view p) noexcept {
+        const std::uint8_t type = p.type();
+        if (arcos::is_sip_type(type)) {
+            on_sip(p);
+            return;
+        }
+        if (type == arcos::config_packet_type) {
+            ++stats_.config_packets;
+            config_.emplace(p);
+            if (phase_ == handshake_phase::config) finish_connect();
+        }
+    }
+
+    void on_sip(arcos::packet_view p) noexcept {
+        if (!params_) return;
+        if (arcos::decode_sip(p, *params_, state_.sip) != arcos::sip_status::ok) {
+            ++stats_.bad_sips;
+            return;
+        }
+        state_.pose = odometry_.update(state_.sip, *params_);
+        state_.total_rotation = odometry_.total_rotation();
+        ++state_.sips;
+        if (status_ == link_status::sip_lost) {
+            message_.format("SIPs from %s again after %.1f s", describe_.c_str(), now_ - state_.last_sip_at);
+            status_ = link_status::connected;
+        }
+        state_.last_sip_at = now_;
+        ++new_sips_;
+    }
+
+    void on_transport_closed() noexcept {
+        if (status_ == link_status::connecting) {
+            fail("the link was closed (%s)", str(transport_.last_error()));
+        } else if (status_ == link_status::connected || status_ == link_status::sip_lost) {
+            message_.format("the link to %s was closed (%s)", describe_.c_str(), str(transport_.last_error()));
+            status_ = link_status::closed;
+            phase_ = handshake_phase::none;
+        }
+    }
+
+    void timers(seconds now) noexcept {
+        if (status_ == link_status::connecting) {
+            if (now >= connect_deadline_) {
+                fail("the handshake did not finish within %.1f s", opt_.connect_timeout);
+                return;
+            }
+            switch (phase_) {
+                case handshake_phase::sync0:
+                case handshake_phase::sync1:
+                case handshake_phase::sync2:
+                    if (now >= phase_deadline_) {
+                        ++stats_.sync_tries;
+                        const int k = sync_step();
+                        if (++tries_ >= opt_.max_tries) {
+                            fail("no answer to SYNC%d after %d tries", k, tries_);
+                            return;
+                        }
+                        send_sync(0, now);
+                    }
+                    return;
+                case handshake_phase::closing:
+                    if (now >= phase_deadline_) {
+                        decoder_.reset();
+                        send_sync(0, now);
+                    }
+                    return;
+                case handshake_phase::config:
+                    if (now >= phase_deadline_) {
+                        finish_connect();
+                    } else if (now >= next_config_at_) {
+                        send(arcos::cmd::config());
+                        next_config_at_ = now + opt_.config_interval;
+                    }
+                    return;
+                default: return;
+            }
+        }
+        if (status_ == link_status::connected) {
+            const seconds since = state_.last_sip_at > connected_at_ ? state_.last_sip_at : connected_at_;
+            if (now - since > opt_.sip_timeout) {
+                status_ = link_status::sip_lost;
+                ++stats_.sip_losses;
+                const bool writable = transport_.is_open();
+                if (writable) {
+                    stop_motors();
+                    ++stats_.motor_stops;
+                }
+                message_.format("no SIP from %s for %.1f s: %s", describe_.c_str(), now - since,
+                                writable ? "STOP, VEL 0 and RVEL 0 sent" : "the link takes no writes");
+            }
+        }
+    }
+
+    Transport transport_;
+    connection_options opt_;
+    text<127> describe_;
+    link_status status_ = link_status::idle;
+    handshake_phase phase_ = handshake_phase::none;
+    error_text error_;
+    error_text message_;
+    seconds now_ = 0;
+    seconds connect_deadline_ = 0;
+    seconds phase_deadline_ = 0;
+    seconds next_config_at_ = 0;
+    seconds connected_at_ = 0;
+    int tries_ = 0;
+    int restarts_ = 0;
+    std::size_t new_sips_ = 0;
+
+    text<63> name_;
+    text<63> class_;
+    text<63> subclass_;
+    const arcos::robot_params* params_ = nullptr;
+    std::optional<arcos::packet> config_;
+
+    pioneer_state state_{};
+    arcos::odometry odometry_{};
+    arcos::decoder decoder_{arcos::client_packet_types()};
+    connection_stats stats_{};
+
+    std::array<std::uint8_t, output_capacity> out_{};
+    std::size_t out_head_ = 0;
+    std::size_t out_size_ = 0;
+};
+
+}  // namespace borg::body

@@ -1,0 +1,142 @@
+// borg/body/robot_memory.hpp - a Pioneer's state written into memory keys.
+//
+//   borg::body::write_robot_state(exec.memory(), robot.state(), now);
+//
+// Writes whichever of these keys the memory's schema declares (config/
+// pioneer.config declares them all; a schema without some still compiles):
+//
+//   robot.x, robot.y, robot.th    float  m, m, rad: the unwrapped odometry (th in (-pi, pi])
+//   robot.vel                     float  m/s, mean of the wheels
+//   robot.rotvel                  float  rad/s, counter-clockwise positive
+//   robot.battery                 float  V
+//   robot.stalled                 bool   either wheel stalled
+//   robot.bumped                  bool   any bumper pressed
+//   robot.bumped_front            bool   any front bumper
+//   robot.bumped_rear             bool   any rear bumper
+//   robot.motors                  bool   motors enabled
+//   robot.estop                   bool   the e-stop (FLAGS bit 5)
+//   robot.connected               bool   SIPs flowing (written on every call, with or without a SIP)
+//   gripper.open, gripper.closed  bool   paddles fully open / fully closed (GRIP_STATE)
+//   gripper.up, gripper.down      bool   lift at the top / at the bottom
+//   gripper.moving                bool   paddles or lift moving
+//   gripper.beam                  bool   the inner break-beam is broken (DIGIN 0x08)
+//   gripper.outer_beam            bool   the outer break-beam is broken (DIGIN 0x04)
+//   sonar.front, sonar.rear       float  m: the nearest range of the discs looking
+//   sonar.left, sonar.right       float     ahead (within 45 degrees), behind, left, right
+//
+// The gripper keys are written only when the SIP carries GRIP_STATE (and the
+// beams only with DIGIN); a sonar key only when a disc of its group was read
+// in this SIP. A key declared with another type than the one above is a
+// build error naming the key.
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <type_traits>
+
+#include "borg/body/arcos/sip.hpp"
+#include "borg/body/pioneer_connection.hpp"
+#include "borg/fixed_string.hpp"
+#include "borg/memory.hpp"
+#include "borg/memory_schema.hpp"
+#include "borg/time.hpp"
+
+namespace borg::body {
+
+/// Writes `v` to the key called Name if the memory's schema declares it.
+/// Returns whether it did.
+template <fixed_string Name, class Memory, class V>
+constexpr bool write_if_declared(Memory& memory, const V& v, seconds now) noexcept {
+    using K = find_key_t<typename Memory::schema, Name>;
+    if constexpr (std::is_void_v<K>) {
+        return false;
+    } else {
+        using T = typename K::type;
+        if constexpr (std::is_same_v<V, bool>) {
+            static_assert(std::is_same_v<T, bool>, "borg body: this robot key must be declared \"bool\" in [memory]");
+        } else {
+            static_assert(std::is_same_v<T, double>, "borg body: this robot key must be declared \"float\" in [memory]");
+        }
+        return memory.template write<K>(v, now) == write_status::ok;
+    }
+}
+
+/// Which way a sonar disc looks.
+enum class sonar_group : std::uint8_t { front, left, rear, right };
+
+[[nodiscard]] constexpr sonar_group group_of(const arcos::sonar_pose& p) noexcept {
+    int h = p.heading_deg % 360;
+    if (h > 180) h -= 360;
+    if (h <= -180) h += 360;
+    if (h >= -45 && h <= 45) return sonar_group::front;
+    if (h > 45 && h < 135) return sonar_group::left;
+    if (h < -45 && h > -135) return sonar_group::right;
+    return sonar_group::rear;
+}
+
+/// The nearest range (m) of the discs of `g` read in the last SIP and
+/// seen at all; NaN if none of the group was read in the last SIP.
+[[nodiscard]] inline double nearest_sonar(const pioneer_state& s, sonar_group g) noexcept {
+    if (!s.params) return std::nan("");
+    const auto poses = s.params->sonar;
+    bool fresh = false;
+    double best = std::nan("");
+    for (std::size_t i = 0; i != poses.size() && i != arcos::max_sonar; ++i) {
+        if (group_of(poses[i]) != g) continue;
+        const auto& r = s.sip.sonar[i];
+        if (!r.seen) continue;
+        fresh = fresh || r.fresh;
+        if (std::isnan(best) || r.range < best) best = r.range;
+    }
+    return fresh ? best : std::nan("");
+}
+
+/// Writes robot.connected alone (between SIPs, or when they stopped).
+template <class Memory>
+constexpr void write_connection_state(Memory& memory, const pioneer_state& s, seconds now) noexcept {
+    write_if_declared<"robot.connected">(memory, s.connected, now);
+}
+
+/// Writes the robot's state after a SIP into the keys `memory` declares.
+template <class Memory>
+void write_robot_state(Memory& memory, const pioneer_state& s, seconds now) noexcept {
+    write_connection_state(memory, s, now);
+    if (s.sips == 0) return;  // nothing known yet
+    const arcos::robot_state& r = s.sip;
+    write_if_declared<"robot.x">(memory, s.pose.x, now);
+    write_if_declared<"robot.y">(memory, s.pose.y, now);
+    write_if_declared<"robot.th">(memory, s.pose.th, now);
+    write_if_declared<"robot.vel">(memory, r.vel, now);
+    write_if_declared<"robot.rotvel">(memory, r.rot_vel, now);
+    write_if_declared<"robot.battery">(memory, r.battery, now);
+    write_if_declared<"robot.stalled">(memory, r.left_stall || r.right_stall, now);
+    write_if_declared<"robot.bumped">(memory, r.front_bumpers != 0 || r.rear_bumpers != 0, now);
+    write_if_declared<"robot.bumped_front">(memory, r.front_bumpers != 0, now);
+    write_if_declared<"robot.bumped_rear">(memory, r.rear_bumpers != 0, now);
+    write_if_declared<"robot.motors">(memory, r.motors_enabled, now);
+    write_if_declared<"robot.estop">(memory, r.estop, now);
+    if (r.has(arcos::sip_tail::grip_state)) {
+        write_if_declared<"gripper.open">(memory, r.paddles == arcos::paddle_state::open, now);
+        write_if_declared<"gripper.closed">(memory, r.paddles == arcos::paddle_state::closed, now);
+        write_if_declared<"gripper.up">(memory, r.lift == arcos::lift_state::up, now);
+        write_if_declared<"gripper.down">(memory, r.lift == arcos::lift_state::down, now);
+        write_if_declared<"gripper.moving">(
+            memory, r.paddles == arcos::paddle_state::moving || r.lift == arcos::lift_state::moving, now);
+    }
+    if (r.has(arcos::sip_tail::digin)) {
+        write_if_declared<"gripper.beam">(memory, (r.digin & arcos::digin_inner_beam) != 0, now);
+        write_if_declared<"gripper.outer_beam">(memory, (r.digin & arcos::digin_outer_beam) != 0, now);
+    }
+    const auto sonar = [&]<fixed_string Name>(sonar_group g) {
+        if constexpr (!std::is_void_v<find_key_t<typename Memory::schema, Name>>) {
+            const double d = nearest_sonar(s, g);
+            if (!std::isnan(d)) write_if_declared<Name>(memory, d, now);
+        }
+    };
+    sonar.template operator()<"sonar.front">(sonar_group::front);
+    sonar.template operator()<"sonar.rear">(sonar_group::rear);
+    sonar.template operator()<"sonar.left">(sonar_group::left);
+    sonar.template operator()<"sonar.right">(sonar_group::right);
+}
+
+}  // namespace borg::body
