@@ -23,6 +23,7 @@ set_tests_properties(test_body_client PROPERTIES TIMEOUT 120)
 borg_add_doctest(test_body_client_io
   SOURCES
     test_tcp.cpp
+    test_tcp_executive.cpp
     test_serial.cpp
   LABELS body
   LIBRARIES Threads::Threads)
