@@ -14,6 +14,18 @@ function(borg_add_doctest name)
   set_tests_properties(${name} PROPERTIES LABELS "${ARG_LABELS}")
 endfunction()
 
+# borg_count_allocations(<target>): the target counts every heap allocation
+# (support/counting_allocator.hpp, included under BORG_COUNT_ALLOCATIONS).
+# Not in sanitizer builds, whose runtimes own malloc; returns whether it did.
+function(borg_count_allocations target)
+  if(BORG_SANITIZE)
+    return()
+  endif()
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
+  target_compile_definitions(${target} PRIVATE BORG_COUNT_ALLOCATIONS)
+  target_link_options(${target} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
+endfunction()
+
 add_subdirectory(generator)
 add_subdirectory(generator_errors)
 add_subdirectory(conditions)

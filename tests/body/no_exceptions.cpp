@@ -17,36 +17,7 @@
 #include "borg/body/arcos/sip_encoder.hpp"
 
 #ifdef BORG_COUNT_ALLOCATIONS
-namespace {
-std::size_t allocations = 0;
-}
-extern "C" {
-void* __real_malloc(std::size_t);
-void* __real_calloc(std::size_t, std::size_t);
-void* __real_realloc(void*, std::size_t);
-void* __wrap_malloc(std::size_t n) {
-    ++allocations;
-    return __real_malloc(n);
-}
-void* __wrap_calloc(std::size_t n, std::size_t s) {
-    ++allocations;
-    return __real_calloc(n, s);
-}
-void* __wrap_realloc(void* p, std::size_t n) {
-    ++allocations;
-    return __real_realloc(p, n);
-}
-}
-void* operator new(std::size_t n) {
-    ++allocations;
-    if (void* p = __real_malloc(n ? n : 1)) return p;
-    std::abort();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "counting_allocator.hpp"
 #endif
 
 namespace arcos = borg::body::arcos;
@@ -129,11 +100,11 @@ session the_session;  // static storage: nothing on the heap
 
 int main() {
 #ifdef BORG_COUNT_ALLOCATIONS
-    const std::size_t before = allocations;
+    const std::size_t before = borg_test::allocations();
 #endif
     the_session.run(2000);  // 200 s of SIPs: XPOS wraps at 32.768 m
 #ifdef BORG_COUNT_ALLOCATIONS
-    expect(allocations == before, "no heap allocation");
+    expect(borg_test::allocations() == before, "no heap allocation");
 #endif
     expect(the_session.sips == 2000, "every SIP decoded");
     expect(the_session.commands == 3 + 4 * 2000, "every command read");

@@ -4,11 +4,9 @@
 borg_add_doctest(test_no_allocation SOURCES test_no_allocation.cpp LABELS runtime)
 borg_generate(TARGET test_no_allocation CONFIG ${PROJECT_SOURCE_DIR}/config/behaviors.config NAMESPACE robot)
 target_include_directories(test_no_allocation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-if(BORG_SANITIZE)
-  # The sanitizers' runtimes own malloc; counting through --wrap is left to the plain builds.
+borg_count_allocations(test_no_allocation)
+if(BORG_SANITIZE)  # the sanitizers' runtimes own malloc: no counting there
   set_tests_properties(test_no_allocation PROPERTIES DISABLED TRUE)
-else()
-  target_link_options(test_no_allocation PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 endif()
 
 add_executable(test_no_exceptions no_exceptions.cpp)

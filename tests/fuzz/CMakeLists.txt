@@ -58,12 +58,13 @@ foreach(test fuzz_config fuzz_config_seeds)
   endif()
   add_test(NAME ${test}
     COMMAND ${CMAKE_COMMAND}
+      -DNAME=${test}
       -DFUZZER=$<TARGET_FILE:fuzz_config>
       -DCORPUS=${CMAKE_CURRENT_SOURCE_DIR}/corpus
       -DDICT=${CMAKE_CURRENT_SOURCE_DIR}/config.dict
       -DWORK=${CMAKE_CURRENT_BINARY_DIR}/${test}.work
       -DSECONDS=${seconds}
-      -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+      -P ${PROJECT_SOURCE_DIR}/tests/support/run_fuzzer.cmake)
   math(EXPR timeout "${seconds} + 300")
   set_tests_properties(${test} PROPERTIES
     LABELS fuzz

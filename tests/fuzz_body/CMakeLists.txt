@@ -38,7 +38,7 @@ add_test(NAME fuzz_arcos_decoder
     -DDICT=${CMAKE_CURRENT_SOURCE_DIR}/arcos.dict
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/fuzz_arcos_decoder.work
     -DSECONDS=${BORG_FUZZ_SECONDS}
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/run_fuzzer.cmake)
+    -P ${PROJECT_SOURCE_DIR}/tests/support/run_fuzzer.cmake)
 # `ctest -L fuzz` builds the fuzzer first if nobody did (a fixture), so a
 # run that built only some fuzz targets still finds this one.
 add_test(NAME fuzz_arcos_decoder_build

@@ -17,36 +17,7 @@
 #include "borg/sim/world.hpp"
 
 #ifdef BORG_COUNT_ALLOCATIONS
-namespace {
-std::size_t allocations = 0;
-}
-extern "C" {
-void* __real_malloc(std::size_t);
-void* __real_calloc(std::size_t, std::size_t);
-void* __real_realloc(void*, std::size_t);
-void* __wrap_malloc(std::size_t n) {
-    ++allocations;
-    return __real_malloc(n);
-}
-void* __wrap_calloc(std::size_t n, std::size_t s) {
-    ++allocations;
-    return __real_calloc(n, s);
-}
-void* __wrap_realloc(void* p, std::size_t n) {
-    ++allocations;
-    return __real_realloc(p, n);
-}
-}
-void* operator new(std::size_t n) {
-    ++allocations;
-    if (void* p = __real_malloc(n ? n : 1)) return p;
-    std::abort();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#include "counting_allocator.hpp"
 #endif
 
 namespace arcos = borg::body::arcos;
@@ -133,7 +104,7 @@ int main() {
     server = &the_server;
     channel = &the_link;
 #ifdef BORG_COUNT_ALLOCATIONS
-    const std::size_t before = allocations;
+    const std::size_t before = borg_test::allocations();
 #endif
     expect(sim::parse_world(world_text, world).ok(), "the world text parses again");
     session();
@@ -143,8 +114,8 @@ int main() {
     session();
     expect(sips > 300, "a second session");
 #ifdef BORG_COUNT_ALLOCATIONS
-    if (allocations != before) {
-        std::fprintf(stderr, "sim no_exceptions: %zu heap allocations during the sessions\n", allocations - before);
+    if (borg_test::allocations() != before) {
+        std::fprintf(stderr, "sim no_exceptions: %zu heap allocations during the sessions\n", borg_test::allocations() - before);
         ++failures;
     }
 #endif

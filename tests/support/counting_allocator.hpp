@@ -1,0 +1,45 @@
+// Counts every heap allocation of the program: a replaced operator new, and
+// malloc/calloc/realloc when the program is linked with
+// -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc (see
+// borg_count_allocations() in tests/CMakeLists.txt). Include it in exactly
+// one file of a test program; read borg_test::allocations().
+#pragma once
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+namespace borg_test {
+inline std::size_t allocation_count = 0;
+/// Heap allocations so far.
+inline std::size_t allocations() noexcept { return allocation_count; }
+}  // namespace borg_test
+
+extern "C" {
+void* __real_malloc(std::size_t);
+void* __real_calloc(std::size_t, std::size_t);
+void* __real_realloc(void*, std::size_t);
+void* __wrap_malloc(std::size_t n) {
+    ++borg_test::allocation_count;
+    return __real_malloc(n);
+}
+void* __wrap_calloc(std::size_t n, std::size_t s) {
+    ++borg_test::allocation_count;
+    return __real_calloc(n, s);
+}
+void* __wrap_realloc(void* p, std::size_t n) {
+    ++borg_test::allocation_count;
+    return __real_realloc(p, n);
+}
+}
+
+void* operator new(std::size_t n) {
+    ++borg_test::allocation_count;
+    if (void* p = __real_malloc(n ? n : 1)) return p;
+    std::abort();  // out of memory in a test: no exceptions needed
+}
+void* operator new[](std::size_t n) { return operator new(n); }
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete[](void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
