@@ -518,7 +518,8 @@ private:
             for (auto& other : cfg_.memory)
                 if (other.name == k.name) {
                     error(k.where, "memory key '" + k.name + "' is declared twice (first on line " +
-                                       std::to_string(other.where.line) + ")");
+                                       std::to_string(other.where.line) +
+                                       (other.where.file != k.where.file ? " of another config file)" : ")"));
                     clash = true;
                 } else if (other.cpp_name == k.cpp_name) {
                     error(k.where, "memory keys '" + other.name + "' and '" + k.name + "' both become the C++ name '" +
