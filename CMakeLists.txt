@@ -47,6 +47,9 @@ include(cmake/borg_generate.cmake)
 set(BORG_PIONEER_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/config/pioneer.config)
 
 # ---------------------------------------------------------------- the rest
+if(BORG_BUILD_TESTS)
+  enable_testing()  # before the examples and benchmarks: they register tests too
+endif()
 if(BORG_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()
@@ -54,7 +57,6 @@ if(BORG_BUILD_SIM)
   add_subdirectory(sim)
 endif()
 if(BORG_BUILD_TESTS)
-  enable_testing()
   add_subdirectory(tests)
 endif()
 if(BORG_BUILD_BENCHMARKS)

@@ -158,11 +158,7 @@ public:
     void stop(RT& rt, std::string_view why) {
         if (status_ != status::running) return;
         stop_children(rt, "its parent stopped");
-        with_implementation([&](auto& st) {
-            using I = typename std::remove_reference_t<decltype(st)>::declaration;
-            implementation_context<Behavior, I, RT> ctx{*this, st, rt};
-            if constexpr (requires { st.implementation.on_stop(ctx); }) st.implementation.on_stop(ctx);
-        });
+        call_on_stop(rt);
         status_ = status::stopped;
         if (failed_) rt.template selector<Behavior>().record(implementation_, {false, rt.now() - started_at_});
         rt.report(trace_event::stop, *this, why);
@@ -239,11 +235,22 @@ private:
         if (retries_left_ == 0 || (tried_ | ~all_implementations) == ~std::uint64_t{0}) return false;
         --retries_left_;
         stop_children(rt, "its parent tries another implementation");
+        call_on_stop(rt);
         rt.template selector<Behavior>().record(implementation_, {false, rt.now() - started_at_});
         rt.report(trace_event::stop, *this, "failed; trying the next implementation");
         state_.template emplace<0>();
         start_attempt(rt, "retry after a failure");
         return status_ == status::running;
+    }
+
+    /// The running implementation's on_stop(ctx), if it has one.
+    template <class RT>
+    void call_on_stop(RT& rt) {
+        with_implementation([&](auto& st) {
+            using I = typename std::remove_reference_t<decltype(st)>::declaration;
+            implementation_context<Behavior, I, RT> ctx{*this, st, rt};
+            if constexpr (requires { st.implementation.on_stop(ctx); }) st.implementation.on_stop(ctx);
+        });
     }
 
     static constexpr std::uint64_t all_implementations =

@@ -4,10 +4,7 @@
 borg_add_doctest(test_no_allocation SOURCES test_no_allocation.cpp LABELS runtime)
 borg_generate(TARGET test_no_allocation CONFIG ${PROJECT_SOURCE_DIR}/config/behaviors.config NAMESPACE robot)
 target_include_directories(test_no_allocation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-borg_count_allocations(test_no_allocation)
-if(BORG_SANITIZE)  # the sanitizers' runtimes own malloc: no counting there
-  set_tests_properties(test_no_allocation PROPERTIES DISABLED TRUE)
-endif()
+borg_count_allocations(test_no_allocation)  # not in sanitizer builds: there the runs are checked without counting
 
 add_executable(test_no_exceptions no_exceptions.cpp)
 borg_generate(TARGET test_no_exceptions CONFIG ${PROJECT_SOURCE_DIR}/config/behaviors.config NAMESPACE robot)

@@ -1,6 +1,7 @@
 // No heap allocation after construction: a counting operator new and
 // malloc (linked with --wrap) see none over thousands of ticks of the
 // multi-level walk_and_grab graph, repeated runs and restarts included.
+// Sanitizer builds own malloc: there the runs are checked without counting.
 #include <cstddef>
 #include <cstdlib>
 #include <new>
@@ -9,14 +10,22 @@
 
 #include "scenario.hpp"
 
+#ifdef BORG_COUNT_ALLOCATIONS
 #include "counting_allocator.hpp"
+#else
+namespace borg_test {
+inline std::size_t allocations() noexcept { return 0; }
+}  // namespace borg_test
+#endif
 
+#ifdef BORG_COUNT_ALLOCATIONS
 TEST_CASE("the counting allocator counts") {
     const std::size_t before = borg_test::allocations();
     delete new int(1);
     std::free(std::malloc(8));
     CHECK(borg_test::allocations() == before + 2);
 }
+#endif
 
 TEST_CASE("thousands of ticks of walk_and_grab allocate nothing") {
     scenario::world w;

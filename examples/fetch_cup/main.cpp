@@ -1,0 +1,708 @@
+// The main demo: fetch the cup from the living-room table of the apartment
+// and bring it to the kitchen, on the simulated Pioneer (in-process, on
+// simulated time) or on a real one (serial), MobileSim or pioneer-sim (TCP).
+//
+//   fetch_cup [--robot sim|tcp:HOST:PORT|serial:DEV] [--task fetch_cup|follow_me] [--duration S]
+//             [--episodes N] [--stats FILE] [--trace FILE] [--dot FILE] [--seed N]
+//             [--empty-table] [--timeout-case] [--realtime] [--world FILE]
+//
+// The behaviors are behaviors.config (with config/pioneer.config). The body
+// is updated every 10 ms (the simulator steps 10 ms), the behaviors tick at
+// 10 Hz. Perception of the cup and of the robot's place comes from the
+// simulator's world with --robot sim; otherwise only from the robot's SIPs.
+// Prints one line per start, finish, failure, exception and stop, then a
+// summary. Exit status 0 when the cup reached the kitchen in every episode.
+#include "behaviors.hpp"
+
+#include <borg/body/body_controller.hpp>
+#include <borg/body/in_process_link.hpp>
+#include <borg/body/serial_port.hpp>
+#include <borg/body/tcp_client.hpp>
+#include <borg/executive.hpp>
+#include <borg/select/file_storage.hpp>
+#include <borg/sim/link.hpp>
+#include <borg/sim/robot.hpp>
+#include <borg/sim/server.hpp>
+#include <borg/sim/world.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <thread>
+
+#include <CLI/CLI.hpp>
+#include <fmt/core.h>
+
+#ifndef FETCH_CUP_WORLD
+#define FETCH_CUP_WORLD "apartment.world"
+#endif
+#ifndef FETCH_CUP_DOT
+#define FETCH_CUP_DOT ""
+#endif
+
+using namespace borg::body::actions;
+using borg::sim::vec2;
+
+// ------------------------------------------------------------ the body
+
+/// What the implementations drive: the Pioneer (whatever its link) and the
+/// world's map. The Pioneer's unit is reached through two function
+/// pointers, so the behavior graph is compiled once for every link.
+struct robot_body {
+    void* unit = nullptr;
+    bool (*act_fn)(void*, borg::body::pioneer_action, double) = nullptr;
+    void (*velocity_fn)(void*, double, double) = nullptr;
+    const borg::sim::world* world = nullptr;
+
+    bool act(borg::body::pioneer_action a, double v = borg::body::command_merger::none) { return act_fn(unit, a, v); }
+    void set_velocity(double v, double w) { velocity_fn(unit, v, w); }
+    [[nodiscard]] std::optional<vec2> where(fetch::location l) const {
+        const auto* p = world->find_location(borg::enum_name(l));
+        if (!p) return std::nullopt;
+        return p->position;
+    }
+};
+
+template <class Unit>
+robot_body make_body(Unit& u, const borg::sim::world& w) {
+    return {&u,
+            [](void* p, borg::body::pioneer_action a, double v) { return static_cast<Unit*>(p)->act(a, v); },
+            [](void* p, double v, double om) { static_cast<Unit*>(p)->set_velocity(v, om); }, &w};
+}
+
+namespace {
+
+double wrap(double a) {
+    while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
+    while (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
+    return a;
+}
+
+/// The robot's pose in the world frame, as perception last wrote it (fresh).
+template <class Ctx>
+std::optional<borg::sim::pose2> pose_of(Ctx& ctx) {
+    const auto& m = ctx.memory();
+    const auto x = m.template value<fetch::keys::pose_x>();
+    const auto y = m.template value<fetch::keys::pose_y>();
+    const auto th = m.template value<fetch::keys::pose_th>();
+    if (!x || !y || !th || ctx.now() - m.template written_at<fetch::keys::pose_x>() > 0.5) return std::nullopt;
+    return borg::sim::pose2{*x, *y, *th};
+}
+
+/// Turn towards `goal` on the spot, then drive to it steering. True once within `tolerance`.
+struct steering {
+    bool turning = true;
+    double distance = 0;
+    template <class Ctx>
+    bool drive(Ctx& ctx, vec2 goal, double tolerance) {
+        auto& body = ctx.body();
+        const auto p = pose_of(ctx);
+        if (!p) {
+            body.set_velocity(0, 0);
+            return false;
+        }
+        const double dx = goal.x - p->x, dy = goal.y - p->y;
+        distance = std::hypot(dx, dy);
+        if (distance < tolerance) return true;
+        const double err = wrap(std::atan2(dy, dx) - p->th);
+        if (turning && std::fabs(err) < 0.06) turning = false;
+        if (!turning && std::fabs(err) > 0.7) turning = true;
+        if (turning) {
+            body.set_velocity(0, std::clamp(1.5 * err, -0.8, 0.8));
+            return false;
+        }
+        body.set_velocity(std::clamp(0.8 * distance, 0.06, 0.45), std::clamp(2.0 * err, -0.6, 0.6));
+        return false;
+    }
+};
+
+/// The apartment's rooms and doors (sim/worlds/apartment.world).
+int room_of(vec2 p) { return p.y < 2.0 ? 0 : (p.x < 4.0 ? 1 : 2); }  // hallway, kitchen, living room
+
+}  // namespace
+
+// ------------------------------------------------------------ implementations
+
+// A.1: drive forward (slowing down in front of an obstacle); runs until stopped.
+struct fetch::follow_me_1 {
+    void update(auto& ctx) {
+        const auto front = ctx.memory().template value<fetch::keys::sonar_front>();
+        ctx.body().act(MOVEFORWARD, front && *front < 0.6 ? 0.0 : 0.3);
+    }
+};
+
+// Turn towards the goal, then drive straight at it: quick where nothing is in
+// the way, and fails where a wall is (the sonar, or the map, shows it close
+// ahead: it stops before touching it).
+struct fetch::goto_location_direct {
+    steering s;
+    bool blocked = false;
+    /// A wall ahead closer than 8 cm to the robot's body (radius 0.25 m), by the map.
+    template <class Ctx>
+    static bool wall_ahead(Ctx& ctx) {
+        const auto p = pose_of(ctx);
+        if (!p) return false;
+        for (const auto& wall : ctx.body().world->walls()) {
+            const vec2 c = borg::sim::closest_point(wall, p->position());
+            if (borg::sim::distance(c, p->position()) < 0.33 && p->to_local(c).x > 0.05) return true;
+        }
+        return false;
+    }
+    void update(auto& ctx) {
+        const auto goal = ctx.body().where(ctx.params().location);
+        if (!goal) return ctx.set_failed("no such location in the world");
+        if (blocked) return ctx.body().set_velocity(0, 0);
+        if (s.drive(ctx, *goal, 0.08)) return ctx.body().set_velocity(0, 0);
+        const auto front = ctx.memory().template value<fetch::keys::sonar_front>();
+        if (!s.turning && s.distance > 0.4 && ((front && *front < 0.3) || wall_ahead(ctx))) {
+            blocked = true;
+            ctx.body().set_velocity(0, 0);
+            ctx.set_failed("a wall is in the way");
+        }
+    }
+};
+
+// A path through the doors: to the door of the room the robot is in, through
+// it, then to the goal.
+struct fetch::goto_location_waypoints {
+    std::array<vec2, 4> path{};
+    std::size_t size = 0, next = 0;
+    bool planned = false;
+    steering s;
+    void plan(vec2 from, vec2 goal) {
+        const int a = room_of(from), b = room_of(goal);
+        if (a != b) {
+            if (a + b == 1) {  // hallway - kitchen, door at x 2.0
+                path[size++] = {2.0, a == 0 ? 1.4 : 2.6};
+                path[size++] = {2.0, a == 0 ? 2.6 : 1.4};
+            } else if (a + b == 2) {  // hallway - living room, door at x 6.6
+                path[size++] = {6.6, a == 0 ? 1.4 : 2.6};
+                path[size++] = {6.6, a == 0 ? 2.6 : 1.4};
+            } else {  // kitchen - living room, door at y 4.5
+                path[size++] = {a == 1 ? 3.4 : 4.6, 4.5};
+                path[size++] = {a == 1 ? 4.6 : 3.4, 4.5};
+            }
+        }
+        path[size++] = goal;
+    }
+    void update(auto& ctx) {
+        const auto goal = ctx.body().where(ctx.params().location);
+        if (!goal) return ctx.set_failed("no such location in the world");
+        if (!planned) {
+            const auto p = pose_of(ctx);
+            if (!p) return;
+            plan(p->position(), *goal);
+            planned = true;
+        }
+        const bool last = next + 1 == size;
+        if (s.drive(ctx, path[next], last ? 0.08 : 0.15)) {
+            if (last) return ctx.body().set_velocity(0, 0);
+            ++next;
+            s.turning = true;
+        }
+    }
+};
+
+struct fetch::open_gripper_1 {
+    void on_start(auto& ctx) { ctx.body().act(OPEN); }
+    void update(auto& ctx) { ctx.body().set_velocity(0, 0); }
+};
+
+// Creep towards the cup (steering by its bearing when perception sees it)
+// until it breaks the inner beam.
+struct fetch::approach_object_1 {
+    void update(auto& ctx) {
+        const auto& m = ctx.memory();
+        const auto bearing = m.template value<fetch::keys::cup_bearing>();
+        if (bearing && ctx.now() - m.template written_at<fetch::keys::cup_bearing>() <= 0.5) {
+            ctx.body().set_velocity(std::fabs(*bearing) < 0.3 ? 0.06 : 0.0, std::clamp(1.5 * *bearing, -0.4, 0.4));
+        } else {
+            ctx.body().set_velocity(0.06, 0.0);
+        }
+    }
+};
+
+struct fetch::close_gripper_1 {
+    void on_start(auto& ctx) { ctx.body().act(CLOSE); }
+    void update(auto& ctx) { ctx.body().set_velocity(0, 0); }
+};
+
+// A parent fails when a child's failure lasts: a child that failed in its
+// update() is retried with its next implementation (retry_next) at its next
+// tick, so a failure seen for one tick only is not final.
+template <std::size_t N>
+struct failure_watch {
+    std::array<bool, N> seen{};
+    bool lasting(std::size_t i, bool failed_now) {
+        const bool r = failed_now && seen[i];
+        seen[i] = failed_now;
+        return r;
+    }
+};
+
+struct fetch::grab_object_1 {
+    failure_watch<1> w;
+    void update(auto& ctx) {
+        if (w.lasting(0, ctx.template child<"approach">().failed())) ctx.set_failed("approach failed");
+    }
+};
+
+struct fetch::walk_and_grab_1 {
+    failure_watch<2> w;
+    void update(auto& ctx) {
+        if (w.lasting(0, ctx.template child<"grab">().failed())) ctx.set_failed("grab failed");
+        if (w.lasting(1, ctx.template child<"walk_to_kitchen">().failed())) ctx.set_failed("walk_to_kitchen failed");
+    }
+};
+
+struct fetch::fetch_cup_1 {
+    failure_watch<2> w;
+    void update(auto& ctx) {
+        if (w.lasting(0, ctx.template child<"to_table">().failed())) ctx.set_failed("to_table failed");
+        if (w.lasting(1, ctx.template child<"deliver">().failed())) ctx.set_failed("deliver failed");
+    }
+};
+
+// ------------------------------------------------------------ observer
+
+namespace {
+
+struct run_log {
+    borg::trace_recorder<4096> recorder;
+    std::map<std::string, std::map<std::string, int>> chosen;  // behavior -> implementation -> starts (all episodes)
+    std::map<std::string, std::map<std::string, int>> chosen_now;  // in this episode
+};
+
+struct printer {
+    run_log* log = nullptr;
+    void on_event(const borg::trace_event& e) {
+        log->recorder.on_event(e);
+        switch (e.kind) {
+            case borg::trace_event::start:
+                ++log->chosen[std::string{e.behavior}][std::string{e.implementation}];
+                ++log->chosen_now[std::string{e.behavior}][std::string{e.implementation}];
+                fmt::print("t={:6.1f} s  start    {:<16} {} with {}{}{}\n", e.at, e.name, e.behavior, e.implementation,
+                           e.detail.empty() ? "" : " : ", e.detail);
+                break;
+            case borg::trace_event::finish: fmt::print("t={:6.1f} s  finish   {}\n", e.at, e.name); break;
+            case borg::trace_event::stop: fmt::print("t={:6.1f} s  stop     {:<16} ({})\n", e.at, e.name, e.detail); break;
+            default: fmt::print("t={:6.1f} s  {:<8} {:<16} {}\n", e.at, borg::to_string(e.kind), e.name, e.detail); break;
+        }
+    }
+};
+
+// ------------------------------------------------------------ the robots
+
+struct options {
+    std::string robot = "sim";
+    std::string task = "fetch_cup";
+    double duration = 3.0;
+    int episodes = 1;
+    std::string stats_path, trace_path, dot_path, world_path = FETCH_CUP_WORLD;
+    std::uint64_t seed = 1;
+    bool empty_table = false, timeout_case = false, realtime = false;
+};
+
+/// The simulated Pioneer in-process: world, robot, ARCOS server, link, connection, body.
+struct sim_robot {
+    using endpoint = borg::sim::link_endpoint<8192>;
+    using transport = borg::body::in_process_link<endpoint>;
+    borg::sim::robot bot;
+    borg::sim::arcos_server server;
+    borg::sim::in_process sim;
+    borg::body::pioneer_connection<transport> conn;
+    borg::body::body_controller<transport> body;
+    double* t;
+    sim_robot(const borg::sim::world& w, double& clock, std::uint64_t seed)
+        : bot(w, borg::sim::robot_options{.noise = {.enabled = false, .seed = seed}}),
+          server(bot),
+          sim(server),
+          conn(transport{sim.client()}, {.enable_motors = true}),
+          body(conn),
+          t(&clock) {}
+    void step(double dt) {
+        sim.step(dt);
+        *t += dt;
+    }
+    bool connect() {
+        return conn.connect([this] { return *t; }, [this] { step(0.01); });
+    }
+};
+
+/// What perception sees in the simulator: the true pose, the location the
+/// robot is at, the cup when it is within sensor range or in the gripper.
+template <class Memory>
+void perceive_sim(Memory& m, const sim_robot& r, const borg::sim::world& w, double t) {
+    const auto& p = r.bot.true_pose();
+    m.template write<fetch::keys::pose_x>(p.x, t);
+    m.template write<fetch::keys::pose_y>(p.y, t);
+    m.template write<fetch::keys::pose_th>(wrap(p.th), t);
+    for (std::size_t i = 0; i != borg::enumeration_traits<fetch::location>::names.size(); ++i) {
+        const auto* l = w.find_location(borg::enumeration_traits<fetch::location>::names[i]);
+        if (l && std::hypot(l->position.x - p.x, l->position.y - p.y) < 0.2)
+            m.template write<fetch::keys::locations>(static_cast<fetch::location>(i), t);
+    }
+    constexpr double sensor_range = 2.0;
+    const int cup = w.object_index("cup");
+    const auto* table = w.find_location("table");
+    if (cup < 0) {  // --empty-table: nothing there
+        m.template write<fetch::keys::cup_visible>(false, t);
+        m.template write<fetch::keys::cup_holding>(false, t);
+        if (table && std::hypot(table->position.x - p.x, table->position.y - p.y) < sensor_range)
+            m.template write<fetch::keys::emptytable>(true, t);
+        return;
+    }
+    const vec2 c = r.bot.object_position(static_cast<std::size_t>(cup));
+    const bool held = r.bot.held_object() == cup;
+    const vec2 local = p.to_local(c);
+    const double d = std::hypot(local.x, local.y);
+    const bool visible = held || d < sensor_range;
+    m.template write<fetch::keys::cup_visible>(visible, t);
+    m.template write<fetch::keys::cup_holding>(held, t);
+    if (visible) {
+        m.template write<fetch::keys::cup_distance>(d, t);
+        m.template write<fetch::keys::cup_bearing>(std::atan2(local.y, local.x), t);
+        m.template write<fetch::keys::emptytable>(false, t);
+    }
+}
+
+/// Perception from SIPs only: the pose is the odometry from the world's
+/// start pose; the cup is held when the paddles are closed with something in the inner beam.
+template <class Memory>
+void perceive_sips(Memory& m, const borg::sim::world& w, double t) {
+    const auto x = m.template value<fetch::keys::robot_x>();
+    const auto y = m.template value<fetch::keys::robot_y>();
+    const auto th = m.template value<fetch::keys::robot_th>();
+    if (!x || !y || !th) return;
+    const vec2 p = w.start.to_world({*x, *y});
+    const double heading = wrap(w.start.th + *th);
+    m.template write<fetch::keys::pose_x>(p.x, t);
+    m.template write<fetch::keys::pose_y>(p.y, t);
+    m.template write<fetch::keys::pose_th>(heading, t);
+    for (std::size_t i = 0; i != borg::enumeration_traits<fetch::location>::names.size(); ++i) {
+        const auto* l = w.find_location(borg::enumeration_traits<fetch::location>::names[i]);
+        if (l && std::hypot(l->position.x - p.x, l->position.y - p.y) < 0.2)
+            m.template write<fetch::keys::locations>(static_cast<fetch::location>(i), t);
+    }
+    const auto beam = m.template value<fetch::keys::gripper_beam>();
+    const auto closed = m.template value<fetch::keys::gripper_closed>();
+    m.template write<fetch::keys::cup_holding>(beam.value_or(false) && closed.value_or(false), t);
+}
+
+bool load_world(const options& o, borg::sim::world& w) {
+    std::ifstream in(o.world_path);
+    if (!in) {
+        fmt::print(stderr, "fetch_cup: cannot read the world {}: {}\n", o.world_path, std::strerror(errno));
+        return false;
+    }
+    std::string text, line;
+    while (std::getline(in, line)) {
+        // --empty-table: the cup is not in the world
+        if (o.empty_table && line.rfind("object", 0) == 0) continue;
+        text += line;
+        text += '\n';
+    }
+    const auto err = borg::sim::parse_world(text, w);
+    if (!err.ok()) {
+        fmt::print(stderr, "{}:{}: {}\n", o.world_path, err.line, err.message);
+        return false;
+    }
+    return true;
+}
+
+struct episode_result {
+    bool ok = false;
+    double seconds = 0;
+    std::uint64_t ticks = 0;
+    double distance = 0;
+};
+
+/// Ticks the executive at 10 Hz and the body every 10 ms until the root is
+/// done (or failed, or `limit` s). `step(dt)` lets dt pass, `now()` is the
+/// clock, `perceive(memory, t)` writes what perception sees.
+template <class Exec, class Update, class Step, class Now, class Perceive>
+episode_result run_episode(Exec& exec, Update&& update, Step&& step, Now&& now, Perceive&& perceive, double limit,
+                           bool run_forever) {
+    episode_result r;
+    const std::uint64_t ticks_before = exec.ticks();
+    const double begin = now();
+    std::optional<vec2> last;
+    exec.start({});
+    for (;;) {
+        for (int i = 0; i != 10; ++i) {
+            step(0.01);
+            update(now(), exec.memory());
+        }
+        const double t = now();
+        perceive(exec.memory(), t);
+        exec.tick(t);
+        const auto x = exec.memory().template value<fetch::keys::pose_x>();
+        const auto y = exec.memory().template value<fetch::keys::pose_y>();
+        if (x && y) {
+            if (last) r.distance += std::hypot(*x - last->x, *y - last->y);
+            last = vec2{*x, *y};
+        }
+        if (exec.failed()) {
+            exec.stop();  // the caller of the root decides: a failure ends the run
+            break;
+        }
+        if (exec.status() != borg::status::running) break;
+        if (t - begin >= limit) {
+            if (!run_forever) fmt::print("t={:6.1f} s  giving up after {:.0f} s\n", t, limit);
+            exec.stop();
+            break;
+        }
+    }
+    r.seconds = now() - begin;
+    r.ticks = exec.ticks() - ticks_before;
+    r.ok = exec.status() == borg::status::finished;
+    return r;
+}
+
+template <class Exec>
+void print_learned(Exec& exec, run_log& log) {
+    fmt::print("\nimplementations chosen (this episode) and what the selectors learned (runs, successes, mean duration):\n");
+    exec.for_each_selector([&](std::string_view behavior, const auto& names, const auto& selector) {
+        for (std::size_t i = 0; i != names.size(); ++i) {
+            const auto& a = selector.stats(i);
+            const auto& now = log.chosen_now[std::string{behavior}];
+            const auto it = now.find(std::string{names[i]});
+            fmt::print("  {:<16} {:<24} chosen {:>2}   learned {:>4} {:>4} {:>7.2f} s\n", behavior, names[i],
+                       it == now.end() ? 0 : it->second, a.plays, a.successes, a.durations.mean);
+        }
+    });
+}
+
+template <class Exec>
+int finish_run(Exec& exec, run_log& log, const options& o, bool all_ok) {
+    const auto& g = log.chosen["goto_location"];
+    auto count = [&](const char* n) {
+        const auto it = g.find(n);
+        return it == g.end() ? 0 : it->second;
+    };
+    fmt::print("\ngoto_location chosen: goto_location_direct={} goto_location_waypoints={}\n",
+               count("goto_location_direct"), count("goto_location_waypoints"));
+    if (!o.stats_path.empty()) {
+        if (!borg::save(exec, o.stats_path.c_str())) {
+            fmt::print(stderr, "fetch_cup: cannot save the stats to {}\n", o.stats_path);
+            return 2;
+        }
+        fmt::print("stats saved to {}\n", o.stats_path);
+    }
+    if (!o.trace_path.empty()) {
+        std::FILE* f = std::fopen(o.trace_path.c_str(), "w");
+        if (!f || !log.recorder.write_chrome_trace(f)) {
+            fmt::print(stderr, "fetch_cup: cannot write {}: {}\n", o.trace_path, std::strerror(errno));
+            if (f) std::fclose(f);
+            return 2;
+        }
+        std::fclose(f);
+        fmt::print("trace written to {}\n", o.trace_path);
+    }
+    return all_ok ? 0 : 1;
+}
+
+template <class Exec>
+void load_stats(Exec& exec, const options& o) {
+    if (!o.stats_path.empty()) fmt::print("{}\n", borg::load(exec, o.stats_path.c_str()).text());
+}
+
+// ---- the simulated Pioneer
+
+template <class Root>
+int run_sim(const options& o, const borg::sim::world& w) {
+    using executive = borg::executive<Root, robot_body, printer>;
+    static run_log log;
+    static robot_body body;
+    static executive exec{body, printer{&log}, o.seed};
+    load_stats(exec, o);
+    double t = 0;  // the client's and the simulator's clock, across episodes
+    const auto wall_start = std::chrono::steady_clock::now();
+    bool all_ok = true;
+    for (int episode = 1; episode <= o.episodes; ++episode) {
+        if (o.episodes > 1) fmt::print("\nepisode {}\n", episode);
+        log.chosen_now.clear();
+        auto r = std::make_unique<sim_robot>(w, t, o.seed + static_cast<std::uint64_t>(episode));
+        if (!r->connect()) {
+            fmt::print(stderr, "fetch_cup: cannot connect to the simulated Pioneer: {}\n", std::string{r->conn.error()});
+            return 1;
+        }
+        if (o.timeout_case) {
+            r->bot.set_max_velocity(0.01);  // worn-out motors: every drive times out
+            fmt::print("--timeout-case: the robot cannot drive faster than 1 cm/s\n");
+        }
+        body = make_body(r->body.pioneer(0), w);
+        const double t0 = t;
+        auto step = [&](double dt) {
+            r->step(dt);
+            if (o.realtime)
+                std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(t));
+        };
+        auto update = [&](double now, auto& m) { r->body.update(now, m); };
+        auto now = [&] { return t; };
+        auto perceive = [&](auto& m, double at) { perceive_sim(m, *r, w, at); };
+        const bool forever = std::is_same_v<Root, fetch::follow_me>;
+        const double start_x = r->bot.true_pose().x;
+        const auto res = run_episode(exec, update, step, now, perceive, forever ? o.duration : 300.0, forever);
+        // let the robot stop
+        r->body.pioneer(0).stop();
+        for (int i = 0; i != 100; ++i) {
+            r->step(0.01);
+            r->body.update(t, exec.memory());
+        }
+        const auto& p = r->bot.true_pose();
+        bool ok = false;
+        if constexpr (std::is_same_v<Root, fetch::follow_me>) {
+            ok = p.x > start_x + 0.2;
+            fmt::print("\nfollow_me for {:.1f} s simulated, {} ticks: robot.x {:.2f} -> {:.2f} m (world x {:.2f} -> {:.2f}), {}\n",
+                       res.seconds, res.ticks, 0.0, *exec.memory().template value<fetch::keys::robot_x>(), start_x, p.x,
+                       ok ? "moved forward" : "DID NOT MOVE");
+        } else {
+            const int cup = w.object_index("cup");
+            const vec2 c = cup >= 0 ? r->bot.object_position(static_cast<std::size_t>(cup)) : vec2{-100, -100};
+            const vec2 k = w.find_location("kitchen")->position;
+            const double off = std::hypot(c.x - k.x, c.y - k.y);
+            ok = res.ok && off < 0.6;
+            fmt::print("\n{} after {} ticks, {:.1f} s simulated, {:.1f} m driven: ", ok ? "DONE" : "FAILED", res.ticks,
+                       t - t0, res.distance);
+            if (cup < 0)
+                fmt::print("there was no cup on the table; the robot is at ({:.2f}, {:.2f})\n", p.x, p.y);
+            else
+                fmt::print("the cup is at ({:.2f}, {:.2f}), {:.2f} m from the kitchen ({:.2f}, {:.2f}), {}\n", c.x, c.y,
+                           off, k.x, k.y, r->bot.held_object() == cup ? "in the gripper" : "not in the gripper");
+            for (const auto& reason : exec.reasons()) fmt::print("  fetch_cup failed: {}\n", reason.text);
+            print_learned(exec, log);
+        }
+        all_ok = all_ok && ok;
+    }
+    return finish_run(exec, log, o, all_ok);
+}
+
+// ---- a robot on a serial port or TCP (real, MobileSim, pioneer-sim)
+
+template <class Root, class Transport>
+int run_real(const options& o, const borg::sim::world& w, Transport link) {
+    using executive = borg::executive<Root, robot_body, printer>;
+    static run_log log;
+    static robot_body body;
+    static executive exec{body, printer{&log}, o.seed};
+    load_stats(exec, o);
+    borg::body::pioneer_connection<Transport> conn{std::move(link), {.enable_motors = true}};
+    if (!conn.connect()) {
+        fmt::print(stderr, "fetch_cup: {}\n", std::string{conn.error()});
+        return 1;
+    }
+    borg::body::body_controller<Transport> ctl{conn};
+    body = make_body(ctl.pioneer(0), w);
+    const borg::body::steady_clock_seconds steady;
+    const double origin = steady();
+    auto clock = [&] { return steady() - origin; };
+    auto step = [&](double) { std::this_thread::sleep_for(std::chrono::milliseconds(10)); };
+    auto update = [&](double now, auto& m) { ctl.update(now, m); };
+    auto now = [&] { return clock(); };
+    auto perceive = [&](auto& m, double at) { perceive_sips(m, w, at); };
+    bool all_ok = true;
+    const bool forever = std::is_same_v<Root, fetch::follow_me>;
+    for (int episode = 1; episode <= o.episodes; ++episode) {
+        if (o.episodes > 1) fmt::print("\nepisode {}\n", episode);
+        log.chosen_now.clear();
+        const auto res = run_episode(exec, update, step, now, perceive, forever ? o.duration : 300.0, forever);
+        ctl.pioneer(0).stop();
+        for (int i = 0; i != 50; ++i) {
+            step(0.01);
+            ctl.update(clock(), exec.memory());
+        }
+        const auto x = exec.memory().template value<fetch::keys::pose_x>();
+        const auto y = exec.memory().template value<fetch::keys::pose_y>();
+        const auto k = w.find_location("kitchen")->position;
+        const bool at_kitchen = x && y && std::hypot(*x - k.x, *y - k.y) < 0.6;
+        const bool ok = forever ? res.distance > 0.2 : res.ok && at_kitchen;
+        fmt::print("\n{} after {} ticks, {:.1f} s, {:.1f} m driven (odometry)\n", ok ? "DONE" : "FAILED", res.ticks,
+                   res.seconds, res.distance);
+        for (const auto& reason : exec.reasons()) fmt::print("  {} failed: {}\n", Root::name, reason.text);
+        if (!forever) print_learned(exec, log);
+        all_ok = all_ok && ok;
+    }
+    return finish_run(exec, log, o, all_ok);
+}
+
+template <class Root>
+int run(const options& o, const borg::sim::world& w) {
+    if (o.robot == "sim") {
+        fmt::print("robot: the simulated Pioneer in-process, world {}{}, {}\n", w.name.view(),
+                   o.empty_table ? " without the cup" : "", o.realtime ? "in real time" : "as fast as possible");
+        return run_sim<Root>(o, w);
+    }
+    fmt::print("robot: {}; the cup perception is simulated only with --robot sim: here the cup is known from the "
+               "gripper's beams only, the pose from odometry from the world's start pose\n",
+               o.robot);
+    if (o.robot.rfind("tcp:", 0) == 0) {
+        const std::string rest = o.robot.substr(4);
+        const auto colon = rest.rfind(':');
+        if (colon == std::string::npos) {
+            fmt::print(stderr, "fetch_cup: --robot tcp:HOST:PORT\n");
+            return 2;
+        }
+        const int port = std::atoi(rest.c_str() + colon + 1);
+        auto link = borg::body::tcp_client::connect(rest.substr(0, colon), static_cast<std::uint16_t>(port), 3.0);
+        if (!link) {
+            fmt::print(stderr, "fetch_cup: {}\n", link.error());
+            return 1;
+        }
+        return run_real<Root>(o, w, std::move(*link));
+    }
+    if (o.robot.rfind("serial:", 0) == 0) {
+        auto link = borg::body::serial_port::open(o.robot.substr(7), 9600);
+        if (!link) {
+            fmt::print(stderr, "fetch_cup: {}\n", link.error());
+            return 1;
+        }
+        return run_real<Root>(o, w, std::move(*link));
+    }
+    fmt::print(stderr, "fetch_cup: --robot sim, tcp:HOST:PORT or serial:DEVICE, not {}\n", o.robot);
+    return 2;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    CLI::App app{"fetch_cup: fetch the cup from the table and bring it to the kitchen, on the Pioneer"};
+    options o;
+    app.add_option("--robot", o.robot, "sim (default), tcp:HOST:PORT or serial:DEVICE");
+    app.add_option("--task", o.task, "fetch_cup (default) or follow_me")->check(CLI::IsMember({"fetch_cup", "follow_me"}));
+    app.add_option("--duration", o.duration, "seconds follow_me runs")->check(CLI::PositiveNumber);
+    app.add_option("--episodes", o.episodes, "run the task this many times, learning as it goes")->check(CLI::Range(1, 100000));
+    app.add_option("--stats", o.stats_path, "load the selectors' stats from this file first, save them after");
+    app.add_option("--trace", o.trace_path, "write the run as Chrome trace JSON (open it in Perfetto)");
+    app.add_option("--dot", o.dot_path, "write the behavior graph (Graphviz) to this file");
+    app.add_option("--seed", o.seed, "seed of the implementation selectors");
+    app.add_option("--world", o.world_path, "the world file (sim/worlds/apartment.world by default)");
+    app.add_flag("--empty-table", o.empty_table, "the cup is not on the table: grabbing fails through its exception");
+    app.add_flag("--timeout-case", o.timeout_case, "the simulated robot is too slow: goto_location times out");
+    app.add_flag("--realtime", o.realtime, "run the simulation at wall-clock speed");
+    CLI11_PARSE(app, argc, argv);
+
+    if (!o.dot_path.empty()) {
+        std::ifstream in(FETCH_CUP_DOT);
+        std::ofstream out(o.dot_path);
+        if (!in || !(out << in.rdbuf())) {
+            fmt::print(stderr, "fetch_cup: cannot copy the behavior graph {} to {}\n", FETCH_CUP_DOT, o.dot_path);
+            return 2;
+        }
+        fmt::print("behavior graph written to {}\n", o.dot_path);
+    }
+    borg::sim::world w;
+    if (!load_world(o, w)) return 2;
+    return o.task == "follow_me" ? run<fetch::follow_me>(o, w) : run<fetch::fetch_cup>(o, w);
+}
