@@ -33,6 +33,11 @@ void* __wrap_realloc(void* p, std::size_t n) {
 }
 }
 
+// These operators are the allocator: operator new takes from malloc, delete gives back with free.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
+#endif
 void* operator new(std::size_t n) {
     ++borg_test::allocation_count;
     if (void* p = __real_malloc(n ? n : 1)) return p;
@@ -43,3 +48,6 @@ void operator delete(void* p) noexcept { std::free(p); }
 void operator delete[](void* p) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
