@@ -104,11 +104,9 @@ public:
     /// Each failed child with its reasons: an exception's text, "timeout", or set_failed's reason.
     [[nodiscard]] constexpr auto get_all_exceptions_behaviors() const noexcept {
         fixed_list<failed_child, child_count> out;
-        std::apply(
-            [&](const auto&... c) {
-                ((c.failed() ? out.push_back({c.name(), c.reasons().begin(), c.reasons().size()}) : void()), ...);
-            },
-            state_.children);
+        state_.children.apply([&](const auto&... c) {
+            ((c.failed() ? out.push_back({c.name(), c.reasons().begin(), c.reasons().size()}) : void()), ...);
+        });
         return out;
     }
 
@@ -117,7 +115,7 @@ public:
     [[nodiscard]] constexpr auto child() noexcept {
         static_assert(implementation_has_child<B, I, Name>::value);
         constexpr std::size_t k = child_index<I, Name>();
-        auto& instance = std::get<k>(state_.children);
+        auto& instance = child_at<k>(state_.children);
         using C = typename std::remove_reference_t<decltype(instance)>::behavior;
         return child_handle<C, RT>{instance, rt_};
     }
@@ -144,14 +142,14 @@ private:
     template <class Pred>
     constexpr auto names_where(Pred pred) const noexcept {
         fixed_list<std::string_view, child_count> out;
-        std::apply([&](const auto&... c) { ((pred(c) ? out.push_back(c.name()) : void()), ...); }, state_.children);
+        state_.children.apply([&](const auto&... c) { ((pred(c) ? out.push_back(c.name()) : void()), ...); });
         return out;
     }
 
     template <class F>
     constexpr bool with_child(std::string_view name, F&& f) {
-        return std::apply([&](auto&... c) { return ((c.name() == name ? (f(c), true) : false) || ...); },
-                          state_.children);
+        return state_.children.apply(
+            [&](auto&... c) { return ((c.name() == name ? (f(c), true) : false) || ...); });
     }
 
     behavior_instance<B>& self_;

@@ -21,6 +21,8 @@
 #include <type_traits>
 #include <utility>
 
+#include <boost/hana/at.hpp>
+#include <boost/hana/basic_tuple.hpp>
 #include <boost/hana/for_each.hpp>
 
 #include "borg/context.hpp"
@@ -166,7 +168,7 @@ public:
     /// The selector of behavior B (shared by all its instances).
     template <class B>
     [[nodiscard]] constexpr auto& selector() noexcept {
-        return std::get<index_in_graph<B>()>(selectors_);
+        return boost::hana::at_c<index_in_graph<B>()>(selectors_);
     }
 
     [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
@@ -182,7 +184,7 @@ public:
     void for_each_selector(F&& f) const {
         [&]<class... B>(type_list<B...>) {
             (f(B::name, behavior_instance<B>::implementation_names(),
-               std::get<index_in_graph<B>()>(selectors_)),
+               boost::hana::at_c<index_in_graph<B>()>(selectors_)),
              ...);
         }(behaviors{});
     }
@@ -211,18 +213,14 @@ public:
 private:
     template <class B>
     static constexpr std::size_t index_in_graph() noexcept {
-        return []<class... G>(type_list<G...>) {
-            std::size_t i = 0, found = 0;
-            ((std::is_same_v<G, B> ? (found = i, ++i) : ++i), ...);
-            return found;
-        }(behaviors{});
+        return index_of_v<behaviors, B>;
     }
 
     template <class List>
     struct selectors_of;
     template <class... B>
     struct selectors_of<type_list<B...>> {
-        using type = std::tuple<selector_of_t<B>...>;
+        using type = boost::hana::basic_tuple<selector_of_t<B>...>;  // flat: a graph may have 1000 behaviors
     };
     template <class... B>
     static typename selectors_of<behaviors>::type make_selectors(std::uint64_t seed, type_list<B...>) noexcept {
@@ -247,14 +245,16 @@ private:
     }
     template <class B>
     void watch_behavior() noexcept {
-        auto watch = [&](const auto& q) { memory_.watch(q); };
-        expr::for_each_wasever(B::postcondition.expression, watch);
-        boost::hana::for_each(B::exceptions, [&](const auto& e) { expr::for_each_wasever(e.expression, watch); });
-        [&]<class... I>(type_list<I...>) {
-            (boost::hana::for_each(children_of<I>(),
-                                   [&](const auto& c) { expr::for_each_wasever(c.precondition.expression, watch); }),
-             ...);
-        }(typename B::implementations{});
+        if constexpr (detail::behavior_wasever<B>::type::size != 0) {  // else nothing to watch, and no code
+            auto watch = [&](const auto& q) { memory_.watch(q); };
+            expr::for_each_wasever(B::postcondition.expression, watch);
+            boost::hana::for_each(B::exceptions, [&](const auto& e) { expr::for_each_wasever(e.expression, watch); });
+            [&]<class... I>(type_list<I...>) {
+                (boost::hana::for_each(children_of<I>(),
+                                       [&](const auto& c) { expr::for_each_wasever(c.precondition.expression, watch); }),
+                 ...);
+            }(typename B::implementations{});
+        }
     }
 
     std::optional<Body> owned_body_;

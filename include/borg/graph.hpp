@@ -144,39 +144,27 @@ inline constexpr bool graph_is_acyclic_v = detail::containment_check<Root>::valu
 // ---------------------------------------------------------------- reach
 
 namespace detail {
-template <class Seen, class Todo>
-struct reach_all;
-template <class Seen>
-struct reach_all<Seen, type_list<>> {
-    using type = Seen;
-};
 template <class Impls>
 struct all_children;
 template <class... I>
 struct all_children<type_list<I...>> {
-    using type = expr::concat_t<child_behaviors_t<I>...>;
+    using type = concat_t<child_behaviors_t<I>...>;
 };
-template <bool AlreadySeen, class Seen, class B, class Rest>
-struct reach_step;
-template <class Seen, class B, class Rest>
-struct reach_step<true, Seen, B, Rest> {
-    using type = typename reach_all<Seen, Rest>::type;
-};
-template <class Seen, class B, class... Rest>
-struct reach_step<false, Seen, B, type_list<Rest...>> {
-    using type = typename reach_all<list_union_t<Seen, type_list<B>>,
-                                    expr::concat_t<typename all_children<typename B::implementations>::type,
-                                                   type_list<Rest...>>>::type;
-};
-template <class Seen, class B, class... Rest>
-struct reach_all<Seen, type_list<B, Rest...>> {
-    using type = typename reach_step<list_contains_v<Seen, B>, Seen, B, type_list<Rest...>>::type;
+/// B and every behavior below it, each once (B first). One instantiation
+/// per behavior, whatever the number of its instances.
+template <class B>
+struct behaviors_below {
+    template <class... C>
+    static auto collect(type_list<C...>) -> merge_distinct_t<type_list<B>, typename behaviors_below<C>::type...>;
+    using type = decltype(collect(typename all_children<typename B::implementations>::type{}));
 };
 }  // namespace detail
 
-/// Root and every behavior below it, each once (root first).
+/// Root and every behavior below it, each once (root first). For a graph
+/// with a cycle (a build error named by graph_is_acyclic_v), Root alone.
 template <class Root>
-using behaviors_in_graph_t = typename detail::reach_all<type_list<>, type_list<Root>>::type;
+using behaviors_in_graph_t = typename std::conditional_t<graph_is_acyclic_v<Root>, detail::behaviors_below<Root>,
+                                                         std::type_identity<type_list<Root>>>::type;
 
 // ---------------------------------------------------------------- latches
 

@@ -3,7 +3,7 @@
 // An instance holds its status, failed flag and reasons, its parameters and
 // the state of its running implementation: the user's implementation object
 // and the instances of its children. The implementations of one behavior
-// share storage (a std::variant): only one runs at a time.
+// share storage (borg::one_of): only one runs at a time.
 //
 // The tick of a running instance (see README "The tick"):
 //   1. postcondition true -> finished: running children are stopped, the
@@ -22,13 +22,16 @@
 #include <tuple>
 #include <type_traits>
 #include <utility>
-#include <variant>
 
 #include <boost/hana/at.hpp>
-#include <boost/hana/for_each.hpp>
+#include <boost/hana/unpack.hpp>
 #include <boost/hana/length.hpp>
 
+#include "borg/child_slots.hpp"
+#include "borg/cold.hpp"
+#include "borg/expr/reads_parameter.hpp"
 #include "borg/graph.hpp"
+#include "borg/one_of.hpp"
 #include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
 #include "borg/trace.hpp"
@@ -46,7 +49,7 @@ template <class List>
 struct instances_of;
 template <class... C>
 struct instances_of<type_list<C...>> {
-    using type = std::tuple<behavior_instance<C>...>;
+    using type = child_slots<behavior_instance<C>...>;
 };
 }  // namespace detail
 
@@ -81,11 +84,21 @@ struct instance_environment {
     }
     [[nodiscard]] constexpr const typename B::params_type& params() const noexcept { return parameters; }
 
+    /// True when `condition` holds. A condition that reads neither a
+    /// parameter nor a child is evaluated on the memory alone, so that all
+    /// behaviors with the same condition share its code.
+    template <class Condition>
+    [[nodiscard]] constexpr bool holds(const Condition& condition) const noexcept {
+        using E = typename Condition::expression_type;
+        if constexpr (!expr::reads_parameter_v<E> && !expr::reads_child_status_v<E>) return condition.holds(memory);
+        else return condition.holds(*this);
+    }
+
     template <fixed_string Name>
     [[nodiscard]] constexpr expr::child_state child() const noexcept {
         static_assert(implementation_has_child<B, I, Name>::value);
         if constexpr (child_index<I, Name>() != no_such_child) {
-            return std::get<child_index<I, Name>()>(state.children).child_state();
+            return child_at<child_index<I, Name>()>(state.children).child_state();
         } else {
             return {};
         }
@@ -146,7 +159,7 @@ public:
 
     /// Chooses an implementation with B's selector and runs it.
     template <class RT>
-    void start(RT& rt) {
+    BORG_COLD void start(RT& rt) {
         tried_ = 0;
         retries_left_ = Behavior::retry_next;
         start_attempt(rt, {});
@@ -155,19 +168,19 @@ public:
     /// Stops this instance, its running children first. A stop with the
     /// failed flag teaches the selector a failure; one without teaches nothing.
     template <class RT>
-    void stop(RT& rt, std::string_view why) {
+    BORG_COLD void stop(RT& rt, std::string_view why) {
         if (status_ != status::running) return;
         stop_children(rt, "its parent stopped");
         call_on_stop(rt);
         status_ = status::stopped;
         if (failed_) rt.template selector<Behavior>().record(implementation_, {false, rt.now() - started_at_});
         rt.report(trace_event::stop, *this, why);
-        state_.template emplace<0>();
+        state_.reset();
     }
 
     /// Back to idle, so that it starts again when its precondition holds.
     template <class RT>
-    void restart(RT& rt) {
+    BORG_COLD void restart(RT& rt) {
         stop(rt, "restarted");
         status_ = status::idle;
         failed_ = false;
@@ -176,7 +189,7 @@ public:
 
     /// Sets the failed flag with a reason.
     template <class RT>
-    void set_failed(RT& rt, failure_reason::kind_t kind, std::string_view text) {
+    BORG_COLD void set_failed(RT& rt, failure_reason::kind_t kind, std::string_view text) {
         failed_ = true;
         if (reasons_.add({kind, text, rt.now()}))
             rt.report(kind == failure_reason::exception ? trace_event::exception : trace_event::failure, *this, text);
@@ -186,7 +199,7 @@ public:
     template <class RT>
     void tick(RT& rt) {
         if (status_ != status::running) return;
-        with_implementation([&](auto& st) { tick_running(rt, st); });
+        tick_active(rt, std::make_index_sequence<implementation_count>{});
     }
 
     /// Calls f(instance, depth) for this instance and those below it.
@@ -194,20 +207,20 @@ public:
     void for_each(F& f, std::size_t depth) const {
         f(*this, depth);
         with_implementation([&](const auto& st) {
-            std::apply([&](const auto&... child) { (child.for_each(f, depth + 1), ...); }, st.children);
+            st.children.apply([&](const auto&... child) { (child.for_each(f, depth + 1), ...); });
         });
     }
 
     /// The state of the running implementation, if it is I.
     template <class I>
     [[nodiscard]] implementation_state<I>* state_of() noexcept {
-        return std::get_if<implementation_state<I>>(&state_);
+        return state_.template get_if<index_of_v<implementations, I>>();
     }
 
 private:
     /// One attempt: an implementation not tried yet in this start.
     template <class RT>
-    void start_attempt(RT& rt, std::string_view why) {
+    BORG_COLD void start_attempt(RT& rt, std::string_view why) {
         const std::size_t choice = rt.template selector<Behavior>().choose(tried_);
         if (choice >= implementation_count) {
             rt.report(trace_event::selection_refused, *this, "the selector chose no implementation");
@@ -231,14 +244,14 @@ private:
     /// retry_next: after a failure, the next best implementation not tried
     /// in this start replaces the failed one. True if one did.
     template <class RT>
-    bool retry_after_failure(RT& rt) {
+    BORG_COLD bool retry_after_failure(RT& rt) {
         if (retries_left_ == 0 || (tried_ | ~all_implementations) == ~std::uint64_t{0}) return false;
         --retries_left_;
         stop_children(rt, "its parent tries another implementation");
         call_on_stop(rt);
         rt.template selector<Behavior>().record(implementation_, {false, rt.now() - started_at_});
         rt.report(trace_event::stop, *this, "failed; trying the next implementation");
-        state_.template emplace<0>();
+        state_.reset();
         start_attempt(rt, "retry after a failure");
         return status_ == status::running;
     }
@@ -262,7 +275,7 @@ private:
         const instance_environment<memory_type, Behavior, I> env{rt.memory(), params_, st};
 
         // 1. postcondition
-        if (Behavior::postcondition.holds(env)) {
+        if (env.holds(Behavior::postcondition)) {
             finish(rt);
             return;
         }
@@ -271,12 +284,11 @@ private:
             set_failed(rt, failure_reason::timeout, "timeout");
         // 3. exceptions
         bool exception = false;
-        boost::hana::for_each(Behavior::exceptions, [&](const auto& e) {
-            if (e.holds(env)) {
-                exception = true;
-                set_failed(rt, failure_reason::exception, e.text);
-            }
-        });
+        if constexpr (exception_count != 0) {
+            boost::hana::unpack(Behavior::exceptions, [&](const auto&... e) {
+                ((env.holds(e) ? (exception = true, set_failed(rt, failure_reason::exception, e.text)) : void()), ...);
+            });
+        }
         if (exception && stop_on_exception_) {
             stop(rt, "exception");
             return;
@@ -289,6 +301,16 @@ private:
         if constexpr (requires { st.implementation.update(ctx); }) st.implementation.update(ctx);
     }
 
+    template <class RT, std::size_t... K>
+    void tick_active(RT& rt, std::index_sequence<K...>) {
+        if constexpr (sizeof...(K) == 1) {
+            tick_running(rt, *state_.template get_if<0>());
+        } else {
+            const std::size_t active = state_.index();
+            ((active == K + 1 ? tick_running(rt, *state_.template get_if<K>()) : void()), ...);
+        }
+    }
+
     template <class RT, class I, class Env, std::size_t... K>
     void tick_children(RT& rt, implementation_state<I>& st, const Env& env, std::index_sequence<K...>) {
         (tick_child<K>(rt, st, env), ...);
@@ -296,27 +318,27 @@ private:
 
     template <std::size_t K, class RT, class I, class Env>
     void tick_child(RT& rt, implementation_state<I>& st, const Env& env) {
-        auto& child = std::get<K>(st.children);
+        auto& child = child_at<K>(st.children);
         if (child.state() == status::idle) {
-            if (!boost::hana::at_c<K>(children_of<I>()).precondition.holds(env)) return;
+            if (!env.holds(boost::hana::at_c<K>(children_of<I>()).precondition)) return;
             child.start(rt);
         }
         child.tick(rt);
     }
 
     template <class RT>
-    void finish(RT& rt) {
+    BORG_COLD void finish(RT& rt) {
         stop_children(rt, "its parent finished");
         status_ = status::finished;
         rt.template selector<Behavior>().record(implementation_, {!failed_, rt.now() - started_at_});
         rt.report(trace_event::finish, *this, {});
-        state_.template emplace<0>();
+        state_.reset();
     }
 
     template <class RT>
     void stop_children(RT& rt, std::string_view why) {
         with_implementation([&](auto& st) {
-            std::apply([&](auto&... child) { (child.stop(rt, why), ...); }, st.children);
+            st.children.apply([&](auto&... child) { (child.stop(rt, why), ...); });
         });
     }
 
@@ -328,13 +350,13 @@ private:
     template <std::size_t K, class RT>
     void emplace_one(RT& rt) {
         using I = type_at_t<implementations, K>;
-        auto& st = state_.template emplace<K + 1>();
+        auto& st = state_.template emplace<K>();
         init_children<I>(rt, st, std::make_index_sequence<child_count_v<I>>{});
     }
 
     template <class I, class RT, std::size_t... C>
     void init_children(RT& rt, implementation_state<I>& st, std::index_sequence<C...>) {
-        (std::get<C>(st.children)
+        (child_at<C>(st.children)
              .init(boost::hana::at_c<C>(children_of<I>()).name, boost::hana::at_c<C>(children_of<I>()).params,
                    boost::hana::at_c<C>(children_of<I>()).stop_on_exception, rt.next_id()),
          ...);
@@ -351,14 +373,14 @@ private:
     template <class Self, class F, std::size_t... K>
     static void visit_implementation(Self& self, F& f, std::index_sequence<K...>) {
         const std::size_t active = self.state_.index();
-        (void)((active == K + 1 ? (f(*std::get_if<K + 1>(&self.state_)), true) : false) || ...);
+        (void)((active == K + 1 ? (f(*self.state_.template get_if<K>()), true) : false) || ...);
     }
 
     template <class List>
     struct states_of;
     template <class... I>
     struct states_of<type_list<I...>> {
-        using type = std::variant<std::monostate, implementation_state<I>...>;
+        using type = one_of<implementation_state<I>...>;
     };
 
     borg::status status_ = status::idle;

@@ -1,8 +1,17 @@
 // borg/type_list.hpp - the few type-list operations borg's metaprograms need.
+//
+// None of them recurses once per element: a graph of a thousand behaviors
+// gives lists of a thousand types, and an operation that instantiates one
+// template per element nested in the next would exceed the compilers'
+// instantiation depth (900 on g++) and cost time quadratic in the length.
+// Lookups go through overload resolution over indexed bases, concatenation
+// through a fold expression, and de-duplication through a constexpr loop.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <type_traits>
+#include <utility>
 
 namespace borg {
 
@@ -13,39 +22,123 @@ struct type_list {
 
 namespace detail {
 
+/// One base per element: the I-th type of a list, found by deduction.
+template <std::size_t I, class T>
+struct indexed_type {
+    using type = T;
+};
+template <class Indices, class... Ts>
+struct type_index;
+template <std::size_t... I, class... Ts>
+struct type_index<std::index_sequence<I...>, Ts...> : indexed_type<I, Ts>... {};
+
+template <std::size_t I, class T>
+indexed_type<I, T> element_at(const indexed_type<I, T>*);
+
+template <class List, std::size_t I>
+struct type_at;
+template <class... Ts, std::size_t I>
+struct type_at<type_list<Ts...>, I> {
+    static_assert(I < sizeof...(Ts), "borg type_list: index out of range");
+    using type = typename decltype(element_at<I>(
+        static_cast<const type_index<std::index_sequence_for<Ts...>, Ts...>*>(nullptr)))::type;
+};
+
 template <class List, class T>
 struct list_contains;
 template <class... Ts, class T>
 struct list_contains<type_list<Ts...>, T> : std::bool_constant<(std::is_same_v<Ts, T> || ...)> {};
 
-template <class List, class... Ts>
-struct append_unique {
-    using type = List;
-};
-template <class... Have, class T, class... Rest>
-struct append_unique<type_list<Have...>, T, Rest...> {
-    using with_t = std::conditional_t<list_contains<type_list<Have...>, T>::value, type_list<Have...>,
-                                      type_list<Have..., T>>;
-    using type = typename append_unique<with_t, Rest...>::type;
+/// Concatenation as a fold: type_list<A...> + type_list<B...>.
+template <class... A, class... B>
+type_list<A..., B...> operator+(type_list<A...>, type_list<B...>);
+
+template <class... Lists>
+struct concat {
+    using type = decltype((type_list<>{} + ... + Lists{}));
 };
 
+/// An address per type, so that a constexpr loop can compare types.
+template <class T>
+struct type_identity_tag {
+    static constexpr char id = 0;
+};
+
+/// The positions of the first occurrence of each type of Ts, in order.
+template <class... Ts>
+struct first_occurrences {
+    static constexpr auto compute() noexcept {
+        constexpr std::size_t n = sizeof...(Ts);
+        const std::array<const void*, n> ids{&type_identity_tag<Ts>::id...};
+        struct result_t {
+            std::array<std::size_t, n> at{};
+            std::size_t count = 0;
+        } r{};
+        for (std::size_t i = 0; i != n; ++i) {
+            bool seen = false;
+            for (std::size_t j = 0; j != i && !seen; ++j) seen = ids[j] == ids[i];
+            if (!seen) r.at[r.count++] = i;
+        }
+        return r;
+    }
+    static constexpr auto value = compute();
+};
+
+template <class List>
+struct unique;
+template <>
+struct unique<type_list<>> {
+    using type = type_list<>;
+};
+template <class... Ts>
+struct unique<type_list<Ts...>> {
+    using firsts = first_occurrences<Ts...>;
+    template <std::size_t... K>
+    static auto pick(std::index_sequence<K...>)
+        -> type_list<typename type_at<type_list<Ts...>, firsts::value.at[K]>::type...>;
+    using type = decltype(pick(std::make_index_sequence<firsts::value.count>{}));
+};
+
+/// A set of distinct types, asked with std::is_base_of_v<type_tag<T>, type_set<...>>.
+template <class T>
+struct type_tag {};
+template <class... Ts>
+struct type_set : type_tag<Ts>... {};
+
+/// Acc followed by the types of Lists not seen before. Acc and each list
+/// hold distinct types (the lists of a graph's behaviors do), so a type is
+/// checked against the set of those kept, never against its neighbours.
 template <class Acc, class... Lists>
-struct list_union {
+struct merge_distinct {
     using type = Acc;
 };
-template <class Acc, class... Ts, class... Lists>
-struct list_union<Acc, type_list<Ts...>, Lists...> {
-    using type = typename list_union<typename append_unique<Acc, Ts...>::type, Lists...>::type;
+template <class... A, class... B, class... Rest>
+struct merge_distinct<type_list<A...>, type_list<B...>, Rest...> {
+    struct kept_t {
+        std::array<std::size_t, sizeof...(B) + 1> at{};
+        std::size_t count = 0;
+    };
+    static constexpr kept_t kept = [] {
+        constexpr bool seen[] = {std::is_base_of_v<type_tag<B>, type_set<A...>>..., false};
+        kept_t r{};
+        for (std::size_t i = 0; i != sizeof...(B); ++i)
+            if (!seen[i]) r.at[r.count++] = i;
+        return r;
+    }();
+    template <std::size_t... K>
+    static auto pick(std::index_sequence<K...>) -> type_list<A..., typename type_at<type_list<B...>, kept.at[K]>::type...>;
+    using type = typename merge_distinct<decltype(pick(std::make_index_sequence<kept.count>{})), Rest...>::type;
 };
 
-template <class List, std::size_t I>
-struct type_at;
-template <class T, class... Ts>
-struct type_at<type_list<T, Ts...>, 0> {
-    using type = T;
+template <class List, class T>
+struct index_of;
+template <class... Ts, class T>
+struct index_of<type_list<Ts...>, T> {
+    template <std::size_t I>
+    static std::integral_constant<std::size_t, I> position(const indexed_type<I, T>*);
+    static constexpr std::size_t value =
+        decltype(position(static_cast<const type_index<std::index_sequence_for<Ts...>, Ts...>*>(nullptr)))::value;
 };
-template <class T, class... Ts, std::size_t I>
-struct type_at<type_list<T, Ts...>, I> : type_at<type_list<Ts...>, I - 1> {};
 
 }  // namespace detail
 
@@ -57,8 +150,22 @@ using type_at_t = typename detail::type_at<List, I>::type;
 template <class List, class T>
 inline constexpr bool list_contains_v = detail::list_contains<List, T>::value;
 
+/// The types of all Lists in order, repetitions kept.
+template <class... Lists>
+using concat_t = typename detail::concat<Lists...>::type;
+
 /// The types of all Lists, each once, in first-seen order.
 template <class... Lists>
-using list_union_t = typename detail::list_union<type_list<>, Lists...>::type;
+using list_union_t = typename detail::unique<concat_t<Lists...>>::type;
+
+/// The types of Lists, each once, in first-seen order, when each list's
+/// types are distinct: linear where list_union_t is quadratic.
+template <class... DistinctLists>
+using merge_distinct_t = typename detail::merge_distinct<type_list<>, DistinctLists...>::type;
+
+/// The position of T in List, whose types are distinct (a build error if T
+/// is not in it).
+template <class List, class T>
+inline constexpr std::size_t index_of_v = detail::index_of<List, T>::value;
 
 }  // namespace borg

@@ -9,24 +9,8 @@
 
 namespace borg::expr {
 
-namespace detail {
-template <class... Lists>
-struct concat {
-    using type = type_list<>;
-};
-template <class... A>
-struct concat<type_list<A...>> {
-    using type = type_list<A...>;
-};
-template <class... A, class... B, class... Rest>
-struct concat<type_list<A...>, type_list<B...>, Rest...> {
-    using type = typename concat<type_list<A..., B...>, Rest...>::type;
-};
-}  // namespace detail
-
-/// Concatenation of type lists, keeping repetitions.
-template <class... Lists>
-using concat_t = typename detail::concat<Lists...>::type;
+/// Concatenation of type lists, keeping repetitions (borg::concat_t).
+using borg::concat_t;
 
 /// The types of the m.wasever queries in E, once per occurrence.
 template <class E>
@@ -52,31 +36,49 @@ struct wasever_nodes<wasever_query<E>> {
 template <class E>
 using wasever_nodes_t = typename wasever_nodes<std::remove_cvref_t<E>>::type;
 
-/// Calls f(query) for each m.wasever query object inside e.
+namespace detail {
+// The nodes of one expression; for_each_wasever below descends only into
+// subexpressions that hold a query, so a graph without m.wasever costs nothing.
 template <class F, class T>
-constexpr void for_each_wasever(const literal<T>&, F&&) noexcept {}
+constexpr void visit_wasever(const literal<T>&, F&) noexcept {}
 template <class F, class K>
-constexpr void for_each_wasever(const memory_key<K>&, F&&) noexcept {}
+constexpr void visit_wasever(const memory_key<K>&, F&) noexcept {}
 template <class F, fixed_string N, auto M>
-constexpr void for_each_wasever(const parameter<N, M>&, F&&) noexcept {}
+constexpr void visit_wasever(const parameter<N, M>&, F&) noexcept {}
 template <class F, fixed_string N, child_query Q>
-constexpr void for_each_wasever(const child_status<N, Q>&, F&&) noexcept {}
+constexpr void visit_wasever(const child_status<N, Q>&, F&) noexcept {}
 template <class F, class Op, class L, class R>
-constexpr void for_each_wasever(const binary<Op, L, R>& e, F&& f) noexcept {
+constexpr void visit_wasever(const binary<Op, L, R>& e, F& f) noexcept;
+template <class F, class Op, class E>
+constexpr void visit_wasever(const unary<Op, E>& e, F& f) noexcept;
+template <class F, class E>
+constexpr void visit_wasever(const isnow_query<E>& e, F& f) noexcept;
+template <class F, class E>
+constexpr void visit_wasever(const wasever_query<E>& e, F& f) noexcept {
+    f(e);
+}
+}  // namespace detail
+
+/// Calls f(query) for each m.wasever query object inside e.
+template <class E, class F>
+constexpr void for_each_wasever(const E& e, F&& f) noexcept {
+    if constexpr (wasever_nodes_t<E>::size != 0) detail::visit_wasever(e, f);
+}
+
+namespace detail {
+template <class F, class Op, class L, class R>
+constexpr void visit_wasever(const binary<Op, L, R>& e, F& f) noexcept {
     for_each_wasever(e.lhs, f);
     for_each_wasever(e.rhs, f);
 }
 template <class F, class Op, class E>
-constexpr void for_each_wasever(const unary<Op, E>& e, F&& f) noexcept {
+constexpr void visit_wasever(const unary<Op, E>& e, F& f) noexcept {
     for_each_wasever(e.operand, f);
 }
 template <class F, class E>
-constexpr void for_each_wasever(const isnow_query<E>& e, F&& f) noexcept {
+constexpr void visit_wasever(const isnow_query<E>& e, F& f) noexcept {
     for_each_wasever(e.inner, f);
 }
-template <class F, class E>
-constexpr void for_each_wasever(const wasever_query<E>& e, F&& f) noexcept {
-    f(e);
-}
+}  // namespace detail
 
 }  // namespace borg::expr

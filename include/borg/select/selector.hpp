@@ -9,6 +9,7 @@
 #include <limits>
 
 #include "borg/behavior_declaration.hpp"
+#include "borg/cold.hpp"
 #include "borg/select/arm_stats.hpp"
 #include "borg/select/outcome.hpp"
 #include "borg/select/policies.hpp"
@@ -37,10 +38,10 @@ public:
         : settings_(settings), policy_(policy), rng_(seed) {}
 
     /// The implementation to start: not in `excluded` (bit i: implementation i), or `none`.
-    std::size_t choose(std::uint64_t excluded = 0) noexcept { return policy_.choose(arms_, excluded, rng_); }
+    BORG_COLD std::size_t choose(std::uint64_t excluded = 0) noexcept { return policy_.choose(arms_, excluded, rng_); }
 
     /// What a run of implementation i taught.
-    void record(std::size_t i, const outcome& o) noexcept {
+    BORG_COLD void record(std::size_t i, const outcome& o) noexcept {
         if (i >= N || !(o.duration >= 0) || !std::isfinite(o.duration)) return;  // a clock gone wrong teaches nothing
         arm_stats& a = arms_[i];
         ++a.plays;

@@ -1,0 +1,81 @@
+// borg/one_of.hpp - storage for at most one object of one of several types.
+//
+// What a behavior instance keeps its running implementation in: the
+// implementations of a behavior share one piece of storage, the size of the
+// largest, and at most one of them is alive. It does what the instance needs
+// of std::variant and no more (no copies, no visitation machinery), because
+// a graph instantiates one per behavior and a graph may have a thousand.
+//
+//   borg::one_of<A, B> s;       // empty: s.index() == 0
+//   A& a = s.emplace<0>();      // value-initialized A; s.index() == 1
+//   s.get_if<1>();              // nullptr: B is not the one alive
+//   s.reset();                  // A destroyed; empty again
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <new>
+#include <type_traits>
+#include <utility>
+
+#include "borg/type_list.hpp"
+
+namespace borg {
+
+template <class... Ts>
+class one_of {
+    static_assert(sizeof...(Ts) > 0, "borg one_of: at least one type");
+    static_assert(sizeof...(Ts) < 255, "borg one_of: at most 254 types");
+
+public:
+    /// index() of an empty one_of.
+    static constexpr std::size_t empty = 0;
+
+    template <std::size_t K>
+    using type = type_at_t<type_list<Ts...>, K>;
+
+    one_of() noexcept = default;
+    one_of(const one_of&) = delete;
+    one_of& operator=(const one_of&) = delete;
+    ~one_of() requires(std::is_trivially_destructible_v<Ts> && ...) = default;
+    ~one_of() { reset(); }
+
+    /// 0 when empty, K + 1 when the K-th type is alive.
+    [[nodiscard]] std::size_t index() const noexcept { return active_; }
+
+    /// Destroys the object alive, if any, and value-initializes a K-th type.
+    template <std::size_t K>
+    type<K>& emplace() noexcept(std::is_nothrow_default_constructible_v<type<K>>) {
+        reset();
+        auto* made = ::new (static_cast<void*>(storage_)) type<K>();
+        active_ = static_cast<unsigned char>(K + 1);
+        return *made;
+    }
+
+    /// Destroys the object alive, if any.
+    void reset() noexcept {
+        if (active_ != empty) destroy(std::index_sequence_for<Ts...>{});
+        active_ = empty;
+    }
+
+    /// The K-th type's object if it is the one alive, else nullptr.
+    template <std::size_t K>
+    [[nodiscard]] type<K>* get_if() noexcept {
+        return active_ == K + 1 ? std::launder(reinterpret_cast<type<K>*>(storage_)) : nullptr;
+    }
+    template <std::size_t K>
+    [[nodiscard]] const type<K>* get_if() const noexcept {
+        return active_ == K + 1 ? std::launder(reinterpret_cast<const type<K>*>(storage_)) : nullptr;
+    }
+
+private:
+    template <std::size_t... K>
+    void destroy(std::index_sequence<K...>) noexcept {
+        (void)((active_ == K + 1 ? (get_if<K>()->~type<K>(), true) : false) || ...);
+    }
+
+    alignas(Ts...) unsigned char storage_[std::max({sizeof(Ts)...})];
+    unsigned char active_ = empty;
+};
+
+}  // namespace borg
