@@ -23,7 +23,54 @@ if(NOT BORG_SANITIZE)  # allocs_per_tick counts through a counting allocator; sa
   target_link_options(borg-bench PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 endif()
 
+# The scaling benchmarks: for each N of BORG_BENCH_SCALING a tree of N
+# running behaviors written by scaling/make_scaling.py at configure time
+# (again when the script changes), its header made by borg-gen at build
+# time, and scaling/tick_scaling.cpp compiled for it into borg-bench.
+set(BORG_BENCH_SCALING "10;100;1000" CACHE STRING "The graph sizes N of BM_tick_scaling_*/N")
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(scaling_script ${CMAKE_CURRENT_SOURCE_DIR}/scaling/make_scaling.py)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${scaling_script})
+foreach(n IN LISTS BORG_BENCH_SCALING)
+  if(NOT n MATCHES "^[1-9][0-9]*$")
+    message(FATAL_ERROR "BORG_BENCH_SCALING: '${n}' is not a positive number of behaviors")
+  endif()
+  set(dir ${CMAKE_CURRENT_BINARY_DIR}/scaling_${n})
+  file(MAKE_DIRECTORY ${dir})
+  execute_process(
+    COMMAND ${Python3_EXECUTABLE} ${scaling_script} ${n} --namespace scaling_${n}
+            --config ${dir}/scaling_${n}.config --cpp ${dir}/scaling_${n}_graph.hpp
+    RESULT_VARIABLE rc ERROR_VARIABLE err)
+  if(NOT rc EQUAL 0)
+    message(FATAL_ERROR "make_scaling.py ${n} failed: ${err}")
+  endif()
+  add_library(borg_scaling_${n} OBJECT scaling/tick_scaling.cpp)
+  borg_generate(TARGET borg_scaling_${n} CONFIG ${dir}/scaling_${n}.config
+                NAMESPACE scaling_${n} HEADER scaling_${n}.hpp)
+  target_include_directories(borg_scaling_${n} PRIVATE ${dir} ${PROJECT_SOURCE_DIR}/tests/support)
+  target_compile_definitions(borg_scaling_${n} PRIVATE
+    BORG_SCALING_NAMESPACE=scaling_${n}
+    BORG_SCALING_HEADER="scaling_${n}.hpp"
+    BORG_SCALING_GRAPH="scaling_${n}_graph.hpp")
+  if(NOT BORG_SANITIZE)
+    target_compile_definitions(borg_scaling_${n} PRIVATE BORG_COUNT_ALLOCATIONS)
+  endif()
+  target_link_libraries(borg_scaling_${n} PRIVATE benchmark::benchmark)
+  target_compile_options(borg_scaling_${n} PRIVATE ${BORG_WARNINGS})
+  target_link_libraries(borg-bench PRIVATE borg_scaling_${n})
+endforeach()
+
 if(BORG_BUILD_TESTS)
+  # borg-bench reports every benchmark, none fails, the scaling graphs run all
+  # their instances and (where counted) no tick allocates. Not a timing test.
+  set(counted --counted)
+  if(BORG_SANITIZE)
+    set(counted "")
+  endif()
+  add_test(NAME borg-bench-report
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_bench.py $<TARGET_FILE:borg-bench>
+            --sizes ${BORG_BENCH_SCALING} ${counted})
+  set_tests_properties(borg-bench-report PROPERTIES LABELS benchmarks TIMEOUT 300)
   # Smoke test: a short run exits 0 and prints a JSON array of rows.
   add_test(NAME selection-regret-smoke
     COMMAND selection-regret --plays 2000 --seeds 3 --json)

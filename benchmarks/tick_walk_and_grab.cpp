@@ -56,11 +56,13 @@ constexpr percept percept_at(std::uint64_t i) noexcept {
 }
 
 void BM_tick_walk_and_grab_borg(benchmark::State& state) {
-    static borg::executive<robot::walk_and_grab> exec;  // one object; static keeps its 1.5 KiB off the stack
+    // One object for every run of the benchmark (static keeps it off the
+    // stack); its clock goes on across runs, as a robot's would.
+    static borg::executive<robot::walk_and_grab> exec;
+    static double t = 0;
     auto& m = exec.memory();
     exec.start({});
     std::uint64_t i = 0;
-    double t = 0;
     const std::size_t allocs_before = borg_test::allocations();
     for (auto _ : state) {
         if (i % 4 == 0) {  // perception writes every 4 ticks (40 ms at 10 Hz would be every tick; this is harsher on latches)

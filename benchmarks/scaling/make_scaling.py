@@ -14,7 +14,7 @@ every tick evaluates all of them.
 OUT.config goes to borg-gen. OUT.hpp holds, for namespace NS:
   - the implementation types borg-gen's header names (empty structs: the
     tick measured is the executive's, not user code);
-  - NS::perceive(i, write): the memory values of tick i;
+  - NS::perceive(memory, i, t): the memory values of tick i, written at t;
   - NS::hand_graph: the same graph written as plain C++ (arrays of states,
     one function per node, if chains), with the same freshness rule and the
     same order of work per tick as borg's executive (postcondition, timeout,
@@ -101,13 +101,19 @@ def cpp_text(n, ns):
         "",
         f"inline constexpr int instance_count = {n};",
         "",
-        "/// The memory values at tick i, given to write(sensor, flag, k, value):",
-        "/// sensors between 0 and 50, flags alternating; no postcondition or",
-        "/// exception of the graph holds on them, every precondition does.",
-        "template <class Write>",
-        "void perceive(std::uint64_t i, Write&& write) {",
-        f"    for (int k = 0; k < {FLOATS}; ++k) write.sensor(k, static_cast<double>((i + static_cast<std::uint64_t>(k) * 7) % 50));",
-        f"    for (int k = 0; k < {BOOLS}; ++k) write.flag(k, ((i / 4 + static_cast<std::uint64_t>(k)) % 2) == 0);",
+        "/// The memory values at tick i: sensors between 0 and 49, flags",
+        "/// alternating every 4 ticks. No postcondition or exception of the",
+        "/// graph holds on them; every precondition does.",
+        "constexpr double sensor_value(std::uint64_t i, std::uint64_t k) noexcept { return static_cast<double>((i + 7 * k) % 50); }",
+        "constexpr bool flag_value(std::uint64_t i, std::uint64_t k) noexcept { return ((i / 4 + k) % 2) == 0; }",
+        "",
+        "/// Perception into borg's memory at time t.",
+        "template <class Memory>",
+        "void perceive(Memory& m, std::uint64_t i, double t) {",
+    ]
+    out += [f"    m.template write<keys::sensor_k{k}>(sensor_value(i, {k}), t);" for k in range(FLOATS)]
+    out += [f"    m.template write<keys::flag_k{k}>(flag_value(i, {k}), t);" for k in range(BOOLS)]
+    out += [
         "}",
         "",
         "/// The same graph by hand: one state per node, one function per node.",
@@ -126,6 +132,11 @@ def cpp_text(n, ns):
         f"    bool fresh_s(int k) const {{ return sensor[k].written && now - sensor[k].at <= {FRESHNESS}; }}",
         f"    bool fresh_f(int k) const {{ return flag[k].written && now - flag[k].at <= {FRESHNESS}; }}",
         "    void start_root() { state[0] = st::running; started[0] = now; }",
+        "    void perceive(std::uint64_t i, double t) {",
+        f"        for (std::uint64_t k = 0; k < {FLOATS}; ++k) sensor[k] = {{sensor_value(i, k), t, true}};",
+        f"        for (std::uint64_t k = 0; k < {BOOLS}; ++k) flag[k] = {{flag_value(i, k), t, true}};",
+        "    }",
+        "    int running() const { int n = 0; for (st s : state) n += s == st::running; return n; }",
         "    void tick() { tick_0(); }",
         "",
     ]

@@ -21,8 +21,6 @@
 #include <type_traits>
 #include <utility>
 
-#include <boost/hana/at.hpp>
-#include <boost/hana/basic_tuple.hpp>
 #include <boost/hana/for_each.hpp>
 
 #include "borg/context.hpp"
@@ -67,12 +65,12 @@ public:
     /// An executive with a body of its own; `seed` seeds the selectors.
     explicit executive(std::uint64_t seed = 1) noexcept
         requires std::is_default_constructible_v<Body>
-        : owned_body_{std::in_place}, body_(&*owned_body_), selectors_(make_selectors(seed, behaviors{})) {
+        : owned_body_{std::in_place}, body_(&*owned_body_), selectors_(seed) {
         watch_all();
     }
     /// An executive driving `body`, reporting to `observer`.
     explicit executive(Body& body, Observer observer = {}, std::uint64_t seed = 1) noexcept
-        : body_(&body), observer_(observer), selectors_(make_selectors(seed, behaviors{})) {
+        : body_(&body), observer_(observer), selectors_(seed) {
         watch_all();
     }
     executive(const executive&) = delete;
@@ -168,7 +166,7 @@ public:
     /// The selector of behavior B (shared by all its instances).
     template <class B>
     [[nodiscard]] constexpr auto& selector() noexcept {
-        return boost::hana::at_c<index_in_graph<B>()>(selectors_);
+        return static_cast<selector_slot<B>&>(selectors_).selector;
     }
 
     [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
@@ -184,7 +182,7 @@ public:
     void for_each_selector(F&& f) const {
         [&]<class... B>(type_list<B...>) {
             (f(B::name, behavior_instance<B>::implementation_names(),
-               boost::hana::at_c<index_in_graph<B>()>(selectors_)),
+               static_cast<const selector_slot<B>&>(selectors_).selector),
              ...);
         }(behaviors{});
     }
@@ -211,24 +209,6 @@ public:
     }
 
 private:
-    template <class B>
-    static constexpr std::size_t index_in_graph() noexcept {
-        return index_of_v<behaviors, B>;
-    }
-
-    template <class List>
-    struct selectors_of;
-    template <class... B>
-    struct selectors_of<type_list<B...>> {
-        using type = boost::hana::basic_tuple<selector_of_t<B>...>;  // flat: a graph may have 1000 behaviors
-    };
-    template <class... B>
-    static typename selectors_of<behaviors>::type make_selectors(std::uint64_t seed, type_list<B...>) noexcept {
-        return [&]<std::size_t... K>(std::index_sequence<K...>) {
-            return typename selectors_of<behaviors>::type{selector_of<B>::make(seed + 0x9E3779B97F4A7C15ull * (K + 1))...};
-        }(std::index_sequence_for<B...>{});
-    }
-
     constexpr void report_executive(trace_event::kind_t kind, std::string_view detail) noexcept {
         if constexpr (trace_observer<Observer>) observer_.on_event({kind, now_, 0, "executive", Root::name, {}, detail});
     }
@@ -261,7 +241,7 @@ private:
     Body* body_;
     Observer observer_{};
     memory_type memory_{};
-    typename selectors_of<behaviors>::type selectors_;
+    selector_slots<behaviors> selectors_;
     behavior_instance<Root> root_{};
     seconds now_ = 0;
     bool ticked_ = false;

@@ -10,11 +10,13 @@
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
+#include <utility>
 
 #include "borg/behavior_declaration.hpp"
 #include "borg/select/outcome.hpp"
 #include "borg/select/policies.hpp"
 #include "borg/select/selector.hpp"
+#include "borg/type_list.hpp"
 
 namespace borg {
 
@@ -62,5 +64,35 @@ struct selector_of {
 
 template <class Behavior>
 using selector_of_t = typename selector_of<Behavior>::type;
+
+/// The selector of behavior B inside a graph's selector_slots.
+template <class Behavior>
+struct selector_slot {
+    selector_of_t<Behavior> selector;
+};
+
+namespace detail {
+template <class Indices, class... B>
+struct selector_slots_of;
+template <std::size_t... K, class... B>
+struct selector_slots_of<std::index_sequence<K...>, B...> : selector_slot<B>... {
+    explicit selector_slots_of(std::uint64_t seed) noexcept
+        : selector_slot<B>{selector_of<B>::make(seed + 0x9E3779B97F4A7C15ull * (K + 1))}... {}
+};
+template <class List>
+struct selector_slots;
+template <class... B>
+struct selector_slots<type_list<B...>> {
+    using type = selector_slots_of<std::index_sequence_for<B...>, B...>;
+};
+}  // namespace detail
+
+/// One selector per behavior of Behaviors (distinct types), each seeded
+/// from `seed` and its position. Found by its behavior's type:
+/// static_cast<selector_slot<B>&>(slots).selector. A flat struct, so that
+/// reaching one selector costs the same in a graph of 1000 behaviors as in
+/// one of 3 (a tuple's get<I> would carry all 1000 types in each use).
+template <class Behaviors>
+using selector_slots = typename detail::selector_slots<Behaviors>::type;
 
 }  // namespace borg

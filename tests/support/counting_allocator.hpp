@@ -2,18 +2,15 @@
 // malloc/calloc/realloc when the program is linked with
 // -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc (see
 // borg_count_allocations() in tests/CMakeLists.txt). Include it in exactly
-// one file of a test program; read borg_test::allocations().
+// one file of a test program; read borg_test::allocations() (other files
+// include allocation_count.hpp).
 #pragma once
 
 #include <cstddef>
 #include <cstdlib>
 #include <new>
 
-namespace borg_test {
-inline std::size_t allocation_count = 0;
-/// Heap allocations so far.
-inline std::size_t allocations() noexcept { return allocation_count; }
-}  // namespace borg_test
+#include "allocation_count.hpp"
 
 extern "C" {
 void* __real_malloc(std::size_t);

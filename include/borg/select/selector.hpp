@@ -7,6 +7,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 #include "borg/behavior_declaration.hpp"
 #include "borg/cold.hpp"
@@ -38,7 +39,11 @@ public:
         : settings_(settings), policy_(policy), rng_(seed) {}
 
     /// The implementation to start: not in `excluded` (bit i: implementation i), or `none`.
-    BORG_COLD std::size_t choose(std::uint64_t excluded = 0) noexcept { return policy_.choose(arms_, excluded, rng_); }
+    /// With one implementation there is nothing to choose: no policy runs.
+    BORG_COLD std::size_t choose(std::uint64_t excluded = 0) noexcept {
+        if constexpr (N == 1) return (excluded & 1) != 0 ? none : 0;
+        else return policy_.choose(arms_, excluded, rng_);
+    }
 
     /// What a run of implementation i taught.
     BORG_COLD void record(std::size_t i, const outcome& o) noexcept {
@@ -64,7 +69,11 @@ public:
         arms_ = {};
         longest_ = 0;
     }
-    [[nodiscard]] Policy& policy() noexcept { return policy_; }
+    [[nodiscard]] Policy& policy() noexcept
+        requires(N > 1)
+    {
+        return policy_;
+    }
     [[nodiscard]] const selector_settings& settings() const noexcept { return settings_; }
 
 private:
@@ -74,9 +83,17 @@ private:
         return seen > 0 ? 2 * seen : 1.0;
     }
 
+    /// What a selector of one implementation does not need: no room taken.
+    template <int Which>  // two distinct empty types, so that both take no room
+    struct nothing {
+        constexpr nothing() noexcept = default;
+        template <class T>
+        constexpr explicit nothing(const T&) noexcept {}
+    };
+
     selector_settings settings_;
-    Policy policy_;
-    splitmix64 rng_;
+    [[no_unique_address]] std::conditional_t<(N > 1), Policy, nothing<0>> policy_;
+    [[no_unique_address]] std::conditional_t<(N > 1), splitmix64, nothing<1>> rng_;
     double longest_ = 0;
     arms<N> arms_{};
 };

@@ -1,0 +1,43 @@
+# firmware_footprint: firmware/ (walk_and_grab and its executive) built for a
+# Cortex-M4 with arm-none-eabi-g++, with this build's borg-gen; the heap guard
+# must refuse heap_probe, and the tick code and the borg state must stay
+# within their limits (see firmware_footprint.cmake). Build borg-gen first:
+#   ninja borg-gen && ctest -L firmware -V
+
+find_program(BORG_ARM_NONE_EABI_GXX arm-none-eabi-g++)
+if(NOT BORG_ARM_NONE_EABI_GXX)
+  message(STATUS "borg: the firmware test (firmware_footprint) is not built: arm-none-eabi-g++ was not found "
+                 "(Debian: gcc-arm-none-eabi libstdc++-arm-none-eabi-newlib, see scripts/setup)")
+  return()
+endif()
+get_filename_component(arm_bin "${BORG_ARM_NONE_EABI_GXX}" DIRECTORY)
+get_filename_component(arm_root "${arm_bin}" DIRECTORY)
+find_program(BORG_ARM_NONE_EABI_SIZE arm-none-eabi-size HINTS "${arm_bin}" NO_DEFAULT_PATH)
+find_program(BORG_ARM_NONE_EABI_NM arm-none-eabi-nm HINTS "${arm_bin}" NO_DEFAULT_PATH)
+if(NOT BORG_ARM_NONE_EABI_SIZE OR NOT BORG_ARM_NONE_EABI_NM)
+  message(STATUS "borg: the firmware test (firmware_footprint) is not built: ${arm_bin} has arm-none-eabi-g++ "
+                 "but not arm-none-eabi-size and arm-none-eabi-nm (binutils-arm-none-eabi)")
+  return()
+endif()
+
+set(BORG_FIRMWARE_TEXT_LIMIT 8192 CACHE STRING "firmware_footprint: tick.cpp's .text must be smaller (bytes)")
+set(BORG_FIRMWARE_STATE_LIMIT 2048 CACHE STRING
+    "firmware_footprint: the borg state (tick.cpp's .data + .bss, and the executive) must be smaller (bytes)")
+
+add_test(NAME firmware_footprint
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/firmware
+    -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/build
+    -DTOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/toolchains/arm-none-eabi.cmake
+    -DARM_NONE_EABI_ROOT=${arm_root}
+    -DBORG_GEN=$<TARGET_FILE:borg-gen>
+    -DBORG_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+    -DBORG_CONFIG=${PROJECT_SOURCE_DIR}/config/behaviors.config
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+    -DSIZE=${BORG_ARM_NONE_EABI_SIZE}
+    -DNM=${BORG_ARM_NONE_EABI_NM}
+    -DTEXT_LIMIT=${BORG_FIRMWARE_TEXT_LIMIT}
+    -DSTATE_LIMIT=${BORG_FIRMWARE_STATE_LIMIT}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware_footprint.cmake)
+set_tests_properties(firmware_footprint PROPERTIES LABELS firmware TIMEOUT 900)
