@@ -28,7 +28,7 @@
 #include <boost/hana/length.hpp>
 
 #include "borg/child_slots.hpp"
-#include "borg/cold.hpp"
+#include "borg/attributes.hpp"
 #include "borg/expr/reads_parameter.hpp"
 #include "borg/graph.hpp"
 #include "borg/one_of.hpp"
@@ -71,15 +71,15 @@ struct instance_environment {
     const implementation_state<I>& state;
 
     template <class Key>
-    [[nodiscard]] constexpr auto read() const noexcept {
+    [[nodiscard]] BORG_INLINE constexpr auto read() const noexcept {
         return memory.template read<Key>();
     }
     template <class Key>
-    [[nodiscard]] constexpr bool fresh() const noexcept {
+    [[nodiscard]] BORG_INLINE constexpr bool fresh() const noexcept {
         return memory.template fresh<Key>();
     }
     template <class Q>
-    [[nodiscard]] constexpr bool wasever(const Q& q) const noexcept {
+    [[nodiscard]] BORG_INLINE constexpr bool wasever(const Q& q) const noexcept {
         return memory.wasever(q);
     }
     [[nodiscard]] constexpr const typename B::params_type& params() const noexcept { return parameters; }
@@ -88,7 +88,7 @@ struct instance_environment {
     /// parameter nor a child is evaluated on the memory alone, so that all
     /// behaviors with the same condition share its code.
     template <class Condition>
-    [[nodiscard]] constexpr bool holds(const Condition& condition) const noexcept {
+    [[nodiscard]] BORG_INLINE constexpr bool holds(const Condition& condition) const noexcept {
         using E = typename Condition::expression_type;
         if constexpr (!expr::reads_parameter_v<E> && !expr::reads_child_status_v<E>) return condition.holds(memory);
         else return condition.holds(*this);
@@ -293,7 +293,7 @@ private:
             stop(rt, "exception");
             return;
         }
-        if (failed_ && retry_after_failure(rt)) return;
+        if (failed_ && retries_left_ != 0 && retry_after_failure(rt)) return;  // the check inline: the retry is cold
         // 4. children, in declared order
         tick_children(rt, st, env, std::make_index_sequence<child_count_v<I>>{});
         // 5. update
@@ -304,7 +304,7 @@ private:
     template <class RT, std::size_t... K>
     void tick_active(RT& rt, std::index_sequence<K...>) {
         if constexpr (sizeof...(K) == 1) {
-            tick_running(rt, *state_.template get_if<0>());
+            tick_running(rt, state_.template get<0>());  // running: the one implementation is alive
         } else {
             const std::size_t active = state_.index();
             ((active == K + 1 ? tick_running(rt, *state_.template get_if<K>()) : void()), ...);

@@ -29,6 +29,7 @@
 #include <tuple>
 #include <type_traits>
 
+#include "borg/attributes.hpp"
 #include "borg/expr/queries.hpp"
 #include "borg/expr/reads_parameter.hpp"
 #include "borg/memory_schema.hpp"
@@ -246,7 +247,7 @@ public:
     // What conditions call (see borg/expr/node.hpp).
 
     template <class Key>
-    [[nodiscard]] constexpr expr::maybe<expr::condition_value_t<typename Key::type>> read() const noexcept {
+    [[nodiscard]] BORG_INLINE constexpr expr::maybe<expr::condition_value_t<typename Key::type>> read() const noexcept {
         using V = expr::condition_value_t<typename Key::type>;
         const auto& slot = std::get<detail::key_slot<Key>>(slots_);
         if (!slot.written) return {};
@@ -254,7 +255,7 @@ public:
     }
 
     template <class Key>
-    [[nodiscard]] constexpr bool fresh() const noexcept {
+    [[nodiscard]] BORG_INLINE constexpr bool fresh() const noexcept {
         const auto& slot = std::get<detail::key_slot<Key>>(slots_);
         return slot.written && now_ - slot.written_at <= Key::freshness;
     }

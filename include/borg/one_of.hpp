@@ -58,6 +58,12 @@ public:
         active_ = empty;
     }
 
+    /// The K-th type's object, which must be the one alive (index() == K + 1).
+    template <std::size_t K>
+    [[nodiscard]] type<K>& get() noexcept {
+        return *std::launder(reinterpret_cast<type<K>*>(storage_));
+    }
+
     /// The K-th type's object if it is the one alive, else nullptr.
     template <std::size_t K>
     [[nodiscard]] type<K>* get_if() noexcept {

@@ -3,6 +3,7 @@
 
 #include <string_view>
 
+#include "borg/attributes.hpp"
 #include "borg/expr/node.hpp"
 
 namespace borg::expr {
@@ -24,7 +25,7 @@ struct named_condition {
 
     /// True when the condition holds in env (an unknown value counts as false).
     template <class Env>
-    constexpr bool holds(const Env& env) const noexcept {
+    BORG_INLINE constexpr bool holds(const Env& env) const noexcept {
         const auto v = expression.eval(env);
         return v.known && v.value;
     }

@@ -20,6 +20,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "borg/attributes.hpp"
 #include "borg/expr/node.hpp"
 #include "borg/expr/terminals.hpp"
 
@@ -187,21 +188,27 @@ struct binary {
     R rhs;
 
     template <class Env>
-    constexpr maybe<value_type> eval(const Env& env) const noexcept {
-        const auto a = lhs.eval(env);
-        const auto b = rhs.eval(env);
+    BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {
         if constexpr (is_logical_v<Op>) {
+            // An unknown side counts as false; the right side is evaluated
+            // only when it decides (conditions have no side effects).
+            const auto a = lhs.eval(env);
             const bool x = a.known && a.value;
-            const bool y = b.known && b.value;
-            return known(std::is_same_v<Op, op_and> ? (x && y) : (x || y));
-        } else if constexpr (is_arithmetic_v<Op>) {
-            if (!a.known || !b.known) return {};
-            if constexpr (std::is_same_v<value_type, std::int64_t>)
-                return detail::integer_arithmetic<Op>(a.value, b.value);
-            else
-                return detail::float_arithmetic<Op>(detail::as_double(a.value), detail::as_double(b.value));
+            if (std::is_same_v<Op, op_and> ? !x : x) return known(x);
+            const auto b = rhs.eval(env);
+            return known(b.known && b.value);
         } else {
-            return known(a.known && b.known && detail::compare<Op>(a.value, b.value));
+            const auto a = lhs.eval(env);
+            const auto b = rhs.eval(env);
+            if constexpr (is_arithmetic_v<Op>) {
+                if (!a.known || !b.known) return {};
+                if constexpr (std::is_same_v<value_type, std::int64_t>)
+                    return detail::integer_arithmetic<Op>(a.value, b.value);
+                else
+                    return detail::float_arithmetic<Op>(detail::as_double(a.value), detail::as_double(b.value));
+            } else {
+                return known(a.known && b.known && detail::compare<Op>(a.value, b.value));
+            }
         }
     }
 };
@@ -225,7 +232,7 @@ struct unary {
     E operand;
 
     template <class Env>
-    constexpr maybe<value_type> eval(const Env& env) const noexcept {
+    BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {
         const auto a = operand.eval(env);
         if constexpr (std::is_same_v<Op, op_not>) {
             return known(!(a.known && a.value));

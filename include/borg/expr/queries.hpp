@@ -10,6 +10,7 @@
 
 #include <string_view>
 
+#include "borg/attributes.hpp"
 #include "borg/expr/node.hpp"
 
 namespace borg::expr {
@@ -34,7 +35,7 @@ struct all_fresh;
 template <class... Keys>
 struct all_fresh<type_list<Keys...>> {
     template <class Env>
-    static constexpr bool in(const Env& env) noexcept {
+    BORG_INLINE static constexpr bool in(const Env& env) noexcept {
         return (env.template fresh<Keys>() && ...);
     }
 };
@@ -52,7 +53,7 @@ struct isnow_query {
     E inner;
 
     template <class Env>
-    constexpr maybe<bool> eval(const Env& env) const noexcept {
+    BORG_INLINE constexpr maybe<bool> eval(const Env& env) const noexcept {
         if (!detail::all_fresh<keys_read>::in(env)) return known(false);
         const auto v = inner.eval(env);
         return known(v.known && v.value);
@@ -78,7 +79,7 @@ struct wasever_query {
     }
 
     template <class Env>
-    constexpr maybe<bool> eval(const Env& env) const noexcept {
+    BORG_INLINE constexpr maybe<bool> eval(const Env& env) const noexcept {
         return known(env.wasever(*this));
     }
 };

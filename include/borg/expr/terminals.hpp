@@ -5,6 +5,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "borg/attributes.hpp"
 #include "borg/expr/node.hpp"
 #include "borg/fixed_string.hpp"
 
@@ -22,7 +23,7 @@ struct literal {
     T value;
 
     template <class Env>
-    constexpr maybe<T> eval(const Env&) const noexcept {
+    BORG_INLINE constexpr maybe<T> eval(const Env&) const noexcept {
         return known(value);
     }
 };
@@ -39,7 +40,7 @@ struct memory_key {
     static constexpr bool has_memory_query = false;
 
     template <class Env>
-    constexpr maybe<value_type> eval(const Env& env) const noexcept {
+    BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {
         return env.template read<Key>();
     }
 };
@@ -60,7 +61,7 @@ struct parameter<Name, Member> {
     static constexpr bool has_memory_query = false;
 
     template <class Env>
-    constexpr maybe<value_type> eval(const Env& env) const noexcept {
+    BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {
         constexpr bool own_params = std::is_same_v<std::remove_cvref_t<decltype(env.params())>, Params>;
         static_assert(own_params,
                       "borg condition: 'self.<parameter>' is evaluated for a behavior whose "
@@ -98,7 +99,7 @@ struct child_status {
     static constexpr bool has_memory_query = false;
 
     template <class Env>
-    constexpr maybe<bool> eval(const Env& env) const noexcept {
+    BORG_INLINE constexpr maybe<bool> eval(const Env& env) const noexcept {
         const child_state s = env.template child<Name>();
         if constexpr (Query == child_query::finished) return known(s.finished);
         else if constexpr (Query == child_query::failed) return known(s.failed);

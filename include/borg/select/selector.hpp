@@ -10,7 +10,7 @@
 #include <type_traits>
 
 #include "borg/behavior_declaration.hpp"
-#include "borg/cold.hpp"
+#include "borg/attributes.hpp"
 #include "borg/select/arm_stats.hpp"
 #include "borg/select/outcome.hpp"
 #include "borg/select/policies.hpp"
