@@ -174,17 +174,16 @@ public:
     /// Calls f(behavior_name, implementation_names, selector) for each behavior of the graph.
     template <class F>
     void for_each_selector(F&& f) {
-        [&]<class... B>(type_list<B...>) {
-            (f(B::name, behavior_instance<B>::implementation_names(), selector<B>()), ...);
-        }(behaviors{});
+        for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) {
+            f(B::name, behavior_instance<B>::implementation_names(), selector<B>());
+        });
     }
     template <class F>
     void for_each_selector(F&& f) const {
-        [&]<class... B>(type_list<B...>) {
-            (f(B::name, behavior_instance<B>::implementation_names(),
-               static_cast<const selector_slot<B>&>(selectors_).selector),
-             ...);
-        }(behaviors{});
+        for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) {
+            f(B::name, behavior_instance<B>::implementation_names(),
+              static_cast<const selector_slot<B>&>(selectors_).selector);
+        });
     }
 
     /// Saves every selector's stats through `storage` (see borg/select/persistence.hpp;
@@ -221,7 +220,7 @@ private:
 
     /// Gives every m.wasever query of the graph its latch.
     void watch_all() noexcept {
-        [&]<class... B>(type_list<B...>) { (watch_behavior<B>(), ...); }(behaviors{});
+        for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) { watch_behavior<B>(); });
     }
     template <class B>
     void watch_behavior() noexcept {

@@ -54,9 +54,42 @@ template <class... A, class... B>
 type_list<A..., B...> operator+(type_list<A...>, type_list<B...>);
 
 template <class... Lists>
-struct concat {
+struct concat_folded {
     using type = decltype((type_list<>{} + ... + Lists{}));
 };
+
+/// The same for many lists (a fold nests once per list, and clang allows 256
+/// levels): the k-th type of the result is found by its list and place.
+template <class... Lists>
+struct concat_indexed {
+    static constexpr std::size_t sizes[] = {Lists::size...};
+    static constexpr std::size_t total = [] {
+        std::size_t n = 0;
+        for (std::size_t size : sizes) n += size;
+        return n;
+    }();
+    struct places_t {
+        std::array<std::size_t, total + 1> list{};
+        std::array<std::size_t, total + 1> at{};
+    };
+    static constexpr places_t places = [] {
+        places_t p{};
+        std::size_t k = 0;
+        for (std::size_t i = 0; i != sizeof...(Lists); ++i)
+            for (std::size_t j = 0; j != sizes[i]; ++j, ++k) {
+                p.list[k] = i;
+                p.at[k] = j;
+            }
+        return p;
+    }();
+    template <std::size_t... K>
+    static auto pick(std::index_sequence<K...>)
+        -> type_list<typename type_at<typename type_at<type_list<Lists...>, places.list[K]>::type, places.at[K]>::type...>;
+    using type = decltype(pick(std::make_index_sequence<total>{}));
+};
+
+template <class... Lists>
+struct concat : std::conditional_t<(sizeof...(Lists) <= 32), concat_folded<Lists...>, concat_indexed<Lists...>> {};
 
 /// An address per type, so that a constexpr loop can compare types.
 template <class T>
@@ -162,6 +195,17 @@ using list_union_t = typename detail::unique<concat_t<Lists...>>::type;
 /// types are distinct: linear where list_union_t is quadratic.
 template <class... DistinctLists>
 using merge_distinct_t = typename detail::merge_distinct<type_list<>, DistinctLists...>::type;
+
+/// Calls f(std::type_identity<T>{}) for each T of List, in order. Not a
+/// fold expression: a fold over a thousand types nests a thousand levels
+/// deep, beyond what clang accepts.
+template <class... T, class F>
+constexpr void for_each_type(type_list<T...>, F&& f) {
+    if constexpr (sizeof...(T) != 0) {
+        const bool done[] = {(f(std::type_identity<T>{}), true)...};
+        (void)done;
+    }
+}
 
 /// The position of T in List, whose types are distinct (a build error if T
 /// is not in it).

@@ -1,0 +1,76 @@
+#!/usr/bin/env python3
+"""Draws ns per tick against N, borg beside hand-written, from borg-bench's JSON:
+
+    borg-bench --benchmark_format=json --benchmark_repetitions=5 > bench.json
+    plot_scaling.py bench.json -o docs/tick_scaling.svg
+
+Log-log axes; one point per N (the median of the repetitions, or the single
+run). Plain SVG, no plotting library needed.
+"""
+import argparse
+import json
+import math
+import statistics
+import sys
+
+
+def series(rows, prefix):
+    by_n = {}
+    for b in rows:
+        name = b.get("run_name", b["name"])
+        if not name.startswith(prefix + "/") or b.get("run_type") == "aggregate" or b.get("error_occurred"):
+            continue
+        n = int(name.split("/")[1])
+        factor = {"ns": 1, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+        by_n.setdefault(n, []).append(b["real_time"] * factor)
+    return {n: statistics.median(v) for n, v in sorted(by_n.items())}
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("json")
+    ap.add_argument("-o", "--output", required=True)
+    a = ap.parse_args()
+    with open(a.json) as f:
+        rows = json.load(f)["benchmarks"]
+    borg = series(rows, "BM_tick_scaling_borg")
+    hand = series(rows, "BM_tick_scaling_handwritten")
+    if not borg or not hand:
+        sys.exit("plot_scaling: no BM_tick_scaling_* results in " + a.json)
+    w, h, left, right, top, bottom = 640, 400, 70, 160, 30, 50
+    ns = sorted(set(borg) | set(hand))
+    values = list(borg.values()) + list(hand.values())
+    x0, x1 = math.log10(min(ns)) - 0.15, math.log10(max(ns)) + 0.15
+    y0, y1 = math.floor(math.log10(min(values))), math.ceil(math.log10(max(values)))
+    px = lambda n: left + (math.log10(n) - x0) / (x1 - x0) * (w - left - right)
+    py = lambda v: h - bottom - (math.log10(v) - y0) / (y1 - y0) * (h - top - bottom)
+    out = [f'<svg xmlns="http://www.w3.org/2000/svg" width="{w}" height="{h}" font-family="sans-serif" font-size="12">',
+           f'<rect width="{w}" height="{h}" fill="white"/>',
+           f'<text x="{left}" y="18" font-size="14">borg-bench: ns per tick against N running behaviors</text>']
+    for e in range(int(y0), int(y1) + 1):
+        y = py(10 ** e)
+        out.append(f'<line x1="{left}" y1="{y:.1f}" x2="{w - right}" y2="{y:.1f}" stroke="#ddd"/>')
+        out.append(f'<text x="{left - 8}" y="{y + 4:.1f}" text-anchor="end">{10 ** e:g}</text>')
+    for n in ns:
+        x = px(n)
+        out.append(f'<line x1="{x:.1f}" y1="{top}" x2="{x:.1f}" y2="{h - bottom}" stroke="#eee"/>')
+        out.append(f'<text x="{x:.1f}" y="{h - bottom + 18}" text-anchor="middle">{n}</text>')
+    out.append(f'<text x="{(left + w - right) / 2:.0f}" y="{h - 10}" text-anchor="middle">N (instances running)</text>')
+    out.append(f'<text x="16" y="{(top + h - bottom) / 2:.0f}" transform="rotate(-90 16 {(top + h - bottom) / 2:.0f})" '
+               f'text-anchor="middle">ns per tick</text>')
+    for data, color, label, dy in ((borg, "#c0392b", "borg", 0), (hand, "#2c3e50", "hand-written", 20)):
+        pts = " ".join(f"{px(n):.1f},{py(v):.1f}" for n, v in data.items())
+        out.append(f'<polyline points="{pts}" fill="none" stroke="{color}" stroke-width="2"/>')
+        for n, v in data.items():
+            out.append(f'<circle cx="{px(n):.1f}" cy="{py(v):.1f}" r="4" fill="{color}"/>')
+            out.append(f'<text x="{px(n) + 7:.1f}" y="{py(v) - 6:.1f}" fill="{color}" font-size="11">{v:.0f}</text>')
+        out.append(f'<line x1="{w - right + 15}" y1="{top + 20 + dy}" x2="{w - right + 40}" y2="{top + 20 + dy}" '
+                   f'stroke="{color}" stroke-width="2"/>')
+        out.append(f'<text x="{w - right + 46}" y="{top + 24 + dy}">{label}</text>')
+    out.append("</svg>")
+    with open(a.output, "w") as f:
+        f.write("\n".join(out) + "\n")
+
+
+if __name__ == "__main__":
+    main()
