@@ -184,6 +184,7 @@ public:
         stop(rt, "restarted");
         status_ = status::idle;
         failed_ = false;
+        timed_out_ = false;
         reasons_.clear();
     }
 
@@ -230,6 +231,7 @@ private:
         tried_ |= std::uint64_t{1} << choice;
         status_ = status::running;
         failed_ = false;
+        timed_out_ = false;
         reasons_.clear();
         started_at_ = rt.now();
         emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
@@ -280,8 +282,10 @@ private:
             return;
         }
         // 2. timeout
-        if (rt.now() - started_at_ > Behavior::timeout && !reasons_.contains(failure_reason::timeout))
+        if (!timed_out_ && rt.now() - started_at_ > Behavior::timeout) {
+            timed_out_ = true;
             set_failed(rt, failure_reason::timeout, "timeout");
+        }
         // 3. exceptions
         bool exception = false;
         if constexpr (exception_count != 0) {
@@ -385,6 +389,7 @@ private:
 
     borg::status status_ = status::idle;
     bool failed_ = false;
+    bool timed_out_ = false;  // the timeout reason is given (once per attempt)
     bool stop_on_exception_ = false;
     std::uint32_t id_ = 0;
     std::size_t implementation_ = none;
