@@ -31,6 +31,7 @@
 #include "borg/attributes.hpp"
 #include "borg/expr/reads_parameter.hpp"
 #include "borg/graph.hpp"
+#include "borg/implementation_hooks.hpp"
 #include "borg/one_of.hpp"
 #include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
@@ -236,11 +237,15 @@ private:
         started_at_ = rt.now();
         emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
         rt.report(trace_event::start, *this, why);
-        with_implementation([&](auto& st) {
-            using I = typename std::remove_reference_t<decltype(st)>::declaration;
-            implementation_context<Behavior, I, RT> ctx{*this, st, rt};
-            if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
-        });
+        if constexpr (any_implementation_may_have_on_start) {
+            with_implementation([&](auto& st) {
+                using I = typename std::remove_reference_t<decltype(st)>::declaration;
+                if constexpr (may_have_on_start_v<typename I::type>) {
+                    implementation_context<Behavior, I, RT> ctx{*this, st, rt};
+                    if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
+                }
+            });
+        }
     }
 
     /// retry_next: after a failure, the next best implementation not tried
@@ -261,12 +266,23 @@ private:
     /// The running implementation's on_stop(ctx), if it has one.
     template <class RT>
     void call_on_stop(RT& rt) {
-        with_implementation([&](auto& st) {
-            using I = typename std::remove_reference_t<decltype(st)>::declaration;
-            implementation_context<Behavior, I, RT> ctx{*this, st, rt};
-            if constexpr (requires { st.implementation.on_stop(ctx); }) st.implementation.on_stop(ctx);
-        });
+        if constexpr (any_implementation_may_have_on_stop) {
+            with_implementation([&](auto& st) {
+                using I = typename std::remove_reference_t<decltype(st)>::declaration;
+                if constexpr (may_have_on_stop_v<typename I::type>) {
+                    implementation_context<Behavior, I, RT> ctx{*this, st, rt};
+                    if constexpr (requires { st.implementation.on_stop(ctx); }) st.implementation.on_stop(ctx);
+                }
+            });
+        }
     }
+
+    static constexpr bool any_implementation_may_have_on_start = []<class... I>(type_list<I...>) {
+        return (may_have_on_start_v<typename I::type> || ...);
+    }(implementations{});
+    static constexpr bool any_implementation_may_have_on_stop = []<class... I>(type_list<I...>) {
+        return (may_have_on_stop_v<typename I::type> || ...);
+    }(implementations{});
 
     static constexpr std::uint64_t all_implementations =
         implementation_count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << implementation_count) - 1;
@@ -301,8 +317,10 @@ private:
         // 4. children, in declared order
         tick_children(rt, st, env, std::make_index_sequence<child_count_v<I>>{});
         // 5. update
-        implementation_context<Behavior, I, RT> ctx{*this, st, rt};
-        if constexpr (requires { st.implementation.update(ctx); }) st.implementation.update(ctx);
+        if constexpr (may_have_update_v<typename I::type>) {
+            implementation_context<Behavior, I, RT> ctx{*this, st, rt};
+            if constexpr (requires { st.implementation.update(ctx); }) st.implementation.update(ctx);
+        }
     }
 
     template <class RT, std::size_t... K>

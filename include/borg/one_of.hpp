@@ -22,8 +22,51 @@
 
 namespace borg {
 
+namespace detail {
+/// The storage and the index of the object alive (0: none).
 template <class... Ts>
-class one_of {
+struct one_of_data {
+    template <std::size_t K>
+    using type = type_at_t<type_list<Ts...>, K>;
+
+    template <std::size_t K>
+    type<K>* object() noexcept {
+        return std::launder(reinterpret_cast<type<K>*>(storage));
+    }
+    template <std::size_t K>
+    const type<K>* object() const noexcept {
+        return std::launder(reinterpret_cast<const type<K>*>(storage));
+    }
+    void destroy() noexcept {
+        if (active != 0) destroy(std::index_sequence_for<Ts...>{});
+        active = 0;
+    }
+    template <std::size_t... K>
+    void destroy(std::index_sequence<K...>) noexcept {
+        (void)((active == K + 1 ? (object<K>()->~type<K>(), true) : false) || ...);
+    }
+
+    alignas(Ts...) unsigned char storage[std::max({sizeof(Ts)...})];
+    unsigned char active = 0;
+};
+
+/// Trivially destructible when all Ts are (then a tree of instances of
+/// such implementations needs no destructor code at all); otherwise the
+/// destructor destroys the object alive. (A base, not a constrained
+/// destructor: clang 14 does not select among those.)
+template <bool Trivial, class... Ts>
+struct one_of_base : one_of_data<Ts...> {};
+template <class... Ts>
+struct one_of_base<false, Ts...> : one_of_data<Ts...> {
+    one_of_base() noexcept = default;
+    one_of_base(const one_of_base&) = delete;
+    one_of_base& operator=(const one_of_base&) = delete;
+    ~one_of_base() { this->destroy(); }
+};
+}  // namespace detail
+
+template <class... Ts>
+class one_of : detail::one_of_base<(std::is_trivially_destructible_v<Ts> && ...), Ts...> {
     static_assert(sizeof...(Ts) > 0, "borg one_of: at least one type");
     static_assert(sizeof...(Ts) < 255, "borg one_of: at most 254 types");
 
@@ -37,51 +80,37 @@ public:
     one_of() noexcept = default;
     one_of(const one_of&) = delete;
     one_of& operator=(const one_of&) = delete;
-    ~one_of() requires(std::is_trivially_destructible_v<Ts> && ...) = default;
-    ~one_of() { reset(); }
 
     /// 0 when empty, K + 1 when the K-th type is alive.
-    [[nodiscard]] std::size_t index() const noexcept { return active_; }
+    [[nodiscard]] std::size_t index() const noexcept { return this->active; }
 
     /// Destroys the object alive, if any, and value-initializes a K-th type.
     template <std::size_t K>
     type<K>& emplace() noexcept(std::is_nothrow_default_constructible_v<type<K>>) {
-        reset();
-        auto* made = ::new (static_cast<void*>(storage_)) type<K>();
-        active_ = static_cast<unsigned char>(K + 1);
+        this->destroy();
+        auto* made = ::new (static_cast<void*>(this->storage)) type<K>();
+        this->active = static_cast<unsigned char>(K + 1);
         return *made;
     }
 
     /// Destroys the object alive, if any.
-    void reset() noexcept {
-        if (active_ != empty) destroy(std::index_sequence_for<Ts...>{});
-        active_ = empty;
-    }
+    void reset() noexcept { this->destroy(); }
 
     /// The K-th type's object, which must be the one alive (index() == K + 1).
     template <std::size_t K>
     [[nodiscard]] type<K>& get() noexcept {
-        return *std::launder(reinterpret_cast<type<K>*>(storage_));
+        return *this->template object<K>();
     }
 
     /// The K-th type's object if it is the one alive, else nullptr.
     template <std::size_t K>
     [[nodiscard]] type<K>* get_if() noexcept {
-        return active_ == K + 1 ? std::launder(reinterpret_cast<type<K>*>(storage_)) : nullptr;
+        return this->active == K + 1 ? this->template object<K>() : nullptr;
     }
     template <std::size_t K>
     [[nodiscard]] const type<K>* get_if() const noexcept {
-        return active_ == K + 1 ? std::launder(reinterpret_cast<const type<K>*>(storage_)) : nullptr;
+        return this->active == K + 1 ? this->template object<K>() : nullptr;
     }
-
-private:
-    template <std::size_t... K>
-    void destroy(std::index_sequence<K...>) noexcept {
-        (void)((active_ == K + 1 ? (get_if<K>()->~type<K>(), true) : false) || ...);
-    }
-
-    alignas(Ts...) unsigned char storage_[std::max({sizeof(Ts)...})];
-    unsigned char active_ = empty;
 };
 
 }  // namespace borg
