@@ -1,11 +1,14 @@
 #!/usr/bin/env python3
-"""Draws ns per tick against N, borg beside hand-written, from borg-bench's JSON:
+"""Draws ns per tick against N, borg beside hand-written, from borg-bench's
+JSON, and prints the Markdown table of benchmarks/README.md:
 
     borg-bench --benchmark_format=json --benchmark_repetitions=5 > bench.json
     plot_scaling.py bench.json -o docs/tick_scaling.svg
 
 Log-log axes; one point per N (the median of the repetitions, or the single
-run). Plain SVG, no plotting library needed.
+run). Plain SVG, no plotting library needed. The ratio borg / hand-written
+is taken within the run, repetition by repetition, and its median shown
+with its range.
 """
 import argparse
 import json
@@ -26,13 +29,44 @@ def series(rows, prefix):
     return {n: statistics.median(v) for n, v in sorted(by_n.items())}
 
 
+def runs(rows, name):
+    """The real times (ns) of each repetition of benchmark `name`, in order."""
+    out = []
+    for b in rows:
+        if b.get("run_name", b["name"]) != name or b.get("run_type") == "aggregate" or b.get("error_occurred"):
+            continue
+        factor = {"ns": 1, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
+        out.append((b["real_time"] * factor, b.get("allocs_per_tick")))
+    return out
+
+
+def table(rows):
+    pairs = [("walk_and_grab", "BM_tick_walk_and_grab_borg", "BM_tick_walk_and_grab_handwritten")]
+    sizes = sorted({int(b["name"].split("/")[1].split("_")[0]) for b in rows if b["name"].startswith("BM_tick_scaling_borg/")})
+    pairs += [(f"scaling N = {n}", f"BM_tick_scaling_borg/{n}", f"BM_tick_scaling_handwritten/{n}") for n in sizes]
+    lines = ["| graph | borg ns/tick | hand-written ns/tick | borg / hand (median, range) | borg allocs/tick |",
+             "|---|---|---|---|---|"]
+    for label, bn, hn in pairs:
+        b, h = runs(rows, bn), runs(rows, hn)
+        if not b or not h:
+            continue
+        ratios = [x[0] / y[0] for x, y in zip(b, h)]
+        allocs = max((x[1] or 0) for x in b)
+        lines.append(f"| {label} | {statistics.median(x[0] for x in b):.1f} | {statistics.median(y[0] for y in h):.1f} | "
+                     f"{statistics.median(ratios):.2f} ({min(ratios):.2f}–{max(ratios):.2f}) | {allocs:g} |")
+    return "\n".join(lines)
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("json")
     ap.add_argument("-o", "--output", required=True)
     a = ap.parse_args()
-    with open(a.json) as f:
-        rows = json.load(f)["benchmarks"]
+    try:
+        with open(a.json) as f:
+            rows = json.load(f)["benchmarks"]
+    except (OSError, ValueError, KeyError) as e:
+        sys.exit(f"plot_scaling: {a.json} is not borg-bench's JSON output ({e})")
     borg = series(rows, "BM_tick_scaling_borg")
     hand = series(rows, "BM_tick_scaling_handwritten")
     if not borg or not hand:
@@ -70,6 +104,7 @@ def main():
     out.append("</svg>")
     with open(a.output, "w") as f:
         f.write("\n".join(out) + "\n")
+    print(table(rows))
 
 
 if __name__ == "__main__":
