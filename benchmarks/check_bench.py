@@ -3,7 +3,7 @@
 
     check_bench.py BORG_BENCH --sizes 10 100 1000 [--counted]
 
-Every benchmark the issue of record names must be there, none may have
+Every benchmark borg-bench is meant to have must be there, none may have
 failed, every borg benchmark must report allocs_per_tick (and, with
 --counted, 0 of them), and each scaling benchmark must run N instances.
 """
