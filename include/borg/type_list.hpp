@@ -5,7 +5,9 @@
 // template per element nested in the next would exceed the compilers'
 // instantiation depth (900 on g++) and cost time quadratic in the length.
 // Lookups go through overload resolution over indexed bases, concatenation
-// through a fold expression, and de-duplication through a constexpr loop.
+// through a fold expression (or by index, for many lists), and
+// de-duplication through constexpr loops (no address comparisons: those are
+// not constant expressions under the sanitizers).
 #pragma once
 
 #include <array>
@@ -91,27 +93,26 @@ struct concat_indexed {
 template <class... Lists>
 struct concat : std::conditional_t<(sizeof...(Lists) <= 32), concat_folded<Lists...>, concat_indexed<Lists...>> {};
 
-/// An address per type, so that a constexpr loop can compare types.
-template <class T>
-struct type_identity_tag {
-    static constexpr char id = 0;
-};
-
-/// The positions of the first occurrence of each type of Ts, in order.
+/// The positions of the first occurrence of each type of Ts, in order
+/// (for short lists: it asks is_same for every pair).
 template <class... Ts>
 struct first_occurrences {
+    template <class T>
+    static constexpr std::size_t first_index() noexcept {
+        constexpr bool same[] = {std::is_same_v<T, Ts>...};
+        std::size_t i = 0;
+        while (!same[i]) ++i;
+        return i;
+    }
     static constexpr auto compute() noexcept {
         constexpr std::size_t n = sizeof...(Ts);
-        const std::array<const void*, n> ids{&type_identity_tag<Ts>::id...};
+        constexpr std::size_t firsts[] = {first_index<Ts>()...};
         struct result_t {
             std::array<std::size_t, n> at{};
             std::size_t count = 0;
         } r{};
-        for (std::size_t i = 0; i != n; ++i) {
-            bool seen = false;
-            for (std::size_t j = 0; j != i && !seen; ++j) seen = ids[j] == ids[i];
-            if (!seen) r.at[r.count++] = i;
-        }
+        for (std::size_t i = 0; i != n; ++i)
+            if (firsts[i] == i) r.at[r.count++] = i;
         return r;
     }
     static constexpr auto value = compute();
