@@ -17,18 +17,6 @@ import statistics
 import sys
 
 
-def series(rows, prefix):
-    by_n = {}
-    for b in rows:
-        name = b.get("run_name", b["name"])
-        if not name.startswith(prefix + "/") or b.get("run_type") == "aggregate" or b.get("error_occurred"):
-            continue
-        n = int(name.split("/")[1])
-        factor = {"ns": 1, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
-        by_n.setdefault(n, []).append(b["real_time"] * factor)
-    return {n: statistics.median(v) for n, v in sorted(by_n.items())}
-
-
 def runs(rows, name):
     """The real times (ns) of each repetition of benchmark `name`, in order."""
     out = []
@@ -38,6 +26,13 @@ def runs(rows, name):
         factor = {"ns": 1, "us": 1e3, "ms": 1e6, "s": 1e9}[b.get("time_unit", "ns")]
         out.append((b["real_time"] * factor, b.get("allocs_per_tick")))
     return out
+
+
+def series(rows, prefix):
+    """N -> the median real time (ns) of benchmark prefix/N."""
+    names = sorted({b.get("run_name", b["name"]) for b in rows if b["name"].startswith(prefix + "/")})
+    by_n = {int(name.split("/")[1]): [t for t, _ in runs(rows, name)] for name in names}
+    return {n: statistics.median(v) for n, v in sorted(by_n.items()) if v}
 
 
 def table(rows):

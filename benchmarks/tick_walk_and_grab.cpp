@@ -10,12 +10,9 @@
 #include <limits>
 
 #include "behaviors.hpp"
+#include "allocation_count.hpp"
 #ifdef BORG_COUNT_ALLOCATIONS
-#include "counting_allocator.hpp"
-#else
-namespace borg_test {
-inline std::size_t allocations() noexcept { return 0; }  // not counted (sanitizer builds)
-}  // namespace borg_test
+#include "counting_allocator.hpp"  // the allocator itself, for all of borg-bench
 #endif
 
 #include <borg/executive.hpp>

@@ -16,12 +16,13 @@ endfunction()
 
 # borg_count_allocations(<target>): the target counts every heap allocation
 # (support/counting_allocator.hpp, included under BORG_COUNT_ALLOCATIONS).
-# Not in sanitizer builds, whose runtimes own malloc; returns whether it did.
+# Not in sanitizer builds, whose runtimes own malloc: there allocation_count.hpp
+# is still found and borg_test::allocations() is 0.
 function(borg_count_allocations target)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   if(BORG_SANITIZE)
     return()
   endif()
-  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_FUNCTION_LIST_DIR}/support)
   target_compile_definitions(${target} PRIVATE BORG_COUNT_ALLOCATIONS)
   target_link_options(${target} PRIVATE -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc)
 endfunction()

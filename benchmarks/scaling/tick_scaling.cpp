@@ -10,13 +10,7 @@
 
 #include BORG_SCALING_HEADER  // borg-gen's header for the graph
 #include BORG_SCALING_GRAPH   // the implementations and the hand-written graph
-#ifdef BORG_COUNT_ALLOCATIONS
 #include "allocation_count.hpp"  // the allocator itself is in tick_walk_and_grab.cpp
-#else
-namespace borg_test {
-inline std::size_t allocations() noexcept { return 0; }  // not counted (sanitizer builds)
-}  // namespace borg_test
-#endif
 
 #include <borg/executive.hpp>
 

@@ -11,7 +11,6 @@
 
 #include <cstddef>
 #include <string_view>
-#include <tuple>
 #include <utility>
 
 #include "borg/graph.hpp"

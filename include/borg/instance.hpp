@@ -16,10 +16,10 @@
 //   5. the implementation's update(ctx), if it has one.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <string_view>
-#include <tuple>
 #include <type_traits>
 #include <utility>
 
@@ -201,7 +201,10 @@ public:
     template <class RT>
     void tick(RT& rt) {
         if (status_ != status::running) return;
-        tick_active(rt, std::make_index_sequence<implementation_count>{});
+        if constexpr (implementation_count == 1)
+            tick_running(rt, state_.template get<0>());  // running: the one implementation is alive
+        else
+            with_implementation([&](auto& st) { tick_running(rt, st); });
     }
 
     /// Calls f(instance, depth) for this instance and those below it.
@@ -320,16 +323,6 @@ private:
         if constexpr (may_have_update_v<typename I::type>) {
             implementation_context<Behavior, I, RT> ctx{*this, st, rt};
             if constexpr (requires { st.implementation.update(ctx); }) st.implementation.update(ctx);
-        }
-    }
-
-    template <class RT, std::size_t... K>
-    void tick_active(RT& rt, std::index_sequence<K...>) {
-        if constexpr (sizeof...(K) == 1) {
-            tick_running(rt, state_.template get<0>());  // running: the one implementation is alive
-        } else {
-            const std::size_t active = state_.index();
-            ((active == K + 1 ? tick_running(rt, *state_.template get_if<K>()) : void()), ...);
         }
     }
 

@@ -10,12 +10,9 @@
 
 #include "scenario.hpp"
 
+#include "allocation_count.hpp"
 #ifdef BORG_COUNT_ALLOCATIONS
 #include "counting_allocator.hpp"
-#else
-namespace borg_test {
-inline std::size_t allocations() noexcept { return 0; }
-}  // namespace borg_test
 #endif
 
 #ifdef BORG_COUNT_ALLOCATIONS

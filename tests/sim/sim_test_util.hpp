@@ -16,45 +16,15 @@
 #include "borg/sim/robot.hpp"
 #include "borg/sim/server.hpp"
 #include "borg/sim/world.hpp"
+#include "../support/byte_strings.hpp"
 
 namespace sim_test {
 
 namespace arcos = borg::body::arcos;
-using bytes = std::vector<std::uint8_t>;
-
-/// "fa fb 03 00" (spaces ignored) as bytes.
-inline bytes hex(std::string_view text) {
-    bytes out;
-    int high = -1;
-    for (const char c : text) {
-        int v = -1;
-        if (c >= '0' && c <= '9') v = c - '0';
-        if (c >= 'a' && c <= 'f') v = c - 'a' + 10;
-        if (c >= 'A' && c <= 'F') v = c - 'A' + 10;
-        if (v < 0) continue;
-        if (high < 0) {
-            high = v;
-        } else {
-            out.push_back(static_cast<std::uint8_t>(high * 16 + v));
-            high = -1;
-        }
-    }
-    return out;
-}
-
-inline bytes of(arcos::byte_span s) { return {s.begin(), s.end()}; }
-inline bytes of(const arcos::packet& p) { return of(p.wire()); }
-
-inline std::string to_hex(const bytes& b) {
-    static constexpr char digits[] = "0123456789abcdef";
-    std::string s;
-    for (const auto c : b) {
-        if (!s.empty()) s += ' ';
-        s += digits[c >> 4];
-        s += digits[c & 15];
-    }
-    return s;
-}
+using borg_test::bytes;
+using borg_test::hex;
+using borg_test::of;
+using borg_test::to_hex;
 
 /// Everything the server has queued, taken out.
 inline bytes drain(borg::sim::arcos_server& s) {
