@@ -52,11 +52,17 @@ constexpr percept percept_at(std::uint64_t i) noexcept {
     return {true, 0.5 + static_cast<double>(i % 8) * 0.01, 12.6 - static_cast<double>(i % 1000) * 1e-4, (i % 97) == 0};
 }
 
+// One executive for every run of the benchmark, its clock going on across
+// runs as a robot's would. At namespace scope, not a function's static: g++
+// laid the timed loop after a static's initialization guard out in the
+// function's cold part (unaligned, optimized for size), and the measured
+// time then depended on where that part landed in the binary.
+borg::executive<robot::walk_and_grab> walk_and_grab_exec;
+double walk_and_grab_clock = 0;
+
 void BM_tick_walk_and_grab_borg(benchmark::State& state) {
-    // One object for every run of the benchmark (static keeps it off the
-    // stack); its clock goes on across runs, as a robot's would.
-    static borg::executive<robot::walk_and_grab> exec;
-    static double t = 0;
+    auto& exec = walk_and_grab_exec;
+    double& t = walk_and_grab_clock;
     auto& m = exec.memory();
     exec.start({});
     std::uint64_t i = 0;

@@ -21,12 +21,22 @@ using executive = borg::executive<graph::node_0>;
 
 constexpr double dt = 0.01;  // seconds per tick; perception writes every 4 ticks
 
+// One graph of each kind for every run of its benchmark (N = 1000 is a few
+// hundred KiB: not on the stack), its clock going on across runs. At
+// namespace scope, not a function's static: g++ laid the timed loop after a
+// static's initialization guard out in the function's cold part.
+executive scaling_exec;
+graph::hand_graph scaling_hand;
+struct clock_state {
+    double t = 0;
+    std::uint64_t i = 0;
+};
+clock_state borg_clock, hand_clock;
+
 void BM_tick_scaling_borg(benchmark::State& state) {
-    // One object for every run of the benchmark (N = 1000 is a few hundred
-    // KiB: static, not on the stack); its clock goes on across runs.
-    static executive exec;
-    static double t = 0;
-    static std::uint64_t i = 0;
+    auto& exec = scaling_exec;
+    double& t = borg_clock.t;
+    std::uint64_t& i = borg_clock.i;
     auto& m = exec.memory();
     graph::perceive(m, i, t);
     exec.start({});
@@ -51,9 +61,9 @@ void BM_tick_scaling_borg(benchmark::State& state) {
 }
 
 void BM_tick_scaling_handwritten(benchmark::State& state) {
-    static graph::hand_graph g;
-    static double t = 0;
-    static std::uint64_t i = 0;
+    auto& g = scaling_hand;
+    double& t = hand_clock.t;
+    std::uint64_t& i = hand_clock.i;
     g = graph::hand_graph{};
     g.now = t;
     g.perceive(i, t);

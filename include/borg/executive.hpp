@@ -22,6 +22,7 @@
 
 #include <boost/hana/for_each.hpp>
 
+#include "borg/attributes.hpp"
 #include "borg/context.hpp"
 #include "borg/graph.hpp"
 #include "borg/instance.hpp"
@@ -79,7 +80,7 @@ public:
 
     /// Starts the root behavior (stopping a run in progress first). Its
     /// clock starts now, or at the first tick if there was none yet.
-    void start(const typename Root::params_type& params = {}, bool stop_root_on_exception = false) {
+    BORG_ENTRY void start(const typename Root::params_type& params = {}, bool stop_root_on_exception = false) {
         root_.restart(*this);
         root_.init(Root::name, params, stop_root_on_exception, next_id());
         root_.start(*this);
@@ -112,7 +113,7 @@ public:
     }
 
     /// Stops the root behavior and everything below it.
-    void stop() { root_.stop(*this, "stopped by the executive"); }
+    BORG_ENTRY void stop() { root_.stop(*this, "stopped by the executive"); }
 
     // ------------------------------------------------------------ state
 
@@ -197,12 +198,11 @@ public:
         return select::load_stats(*this, storage, where);
     }
 
-    template <class B>
-    constexpr void report(trace_event::kind_t kind, const behavior_instance<B>& instance,
-                          std::string_view detail) noexcept {
+    /// Tells the observer what happened to `instance`.
+    constexpr void report(trace_event::kind_t kind, const instance_core& instance, std::string_view detail) noexcept {
         if constexpr (trace_observer<Observer>) {
-            observer_.on_event({kind, now_, instance.id(), instance.name(), B::name, instance.implementation_name(),
-                                detail});
+            observer_.on_event({kind, now_, instance.id(), instance.name(), instance.behavior_name(),
+                                instance.implementation_name(), detail});
         }
     }
 

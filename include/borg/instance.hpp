@@ -23,7 +23,6 @@
 #include <type_traits>
 #include <utility>
 
-#include <boost/hana/at.hpp>
 #include <boost/hana/unpack.hpp>
 #include <boost/hana/length.hpp>
 
@@ -32,6 +31,7 @@
 #include "borg/expr/reads_parameter.hpp"
 #include "borg/graph.hpp"
 #include "borg/implementation_hooks.hpp"
+#include "borg/instance_core.hpp"
 #include "borg/one_of.hpp"
 #include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
@@ -59,6 +59,10 @@ struct instances_of<type_list<C...>> {
 template <class I>
 struct implementation_state {
     using declaration = I;
+    // user-provided, so that value-initializing a state (at every start)
+    // initializes its members rather than first zeroing all of its bytes,
+    // which hold the whole subtree of instances below it
+    constexpr implementation_state() noexcept(std::is_nothrow_default_constructible_v<typename I::type>) {}
     typename I::type implementation{};
     typename detail::instances_of<child_behaviors_t<I>>::type children{};
 };
@@ -107,62 +111,45 @@ struct instance_environment {
 };
 
 template <class Behavior>
-class behavior_instance {
+class behavior_instance : public instance_core {
 public:
     using behavior = Behavior;
     using params_type = typename Behavior::params_type;
     using implementations = typename Behavior::implementations;
     static constexpr std::size_t implementation_count = implementations::size;
+    static_assert(implementation_count <= 64, "borg: a behavior has at most 64 implementations");
     static constexpr std::size_t exception_count =
         decltype(boost::hana::length(Behavior::exceptions))::value;
     /// The timeout, each exception, and up to four set_failed reasons.
     using reasons_type = failure_list<exception_count + 5>;
-    static constexpr std::size_t none = static_cast<std::size_t>(-1);
+
+    constexpr behavior_instance() noexcept : instance_core(behavior_facts_v<Behavior>) {}
+    behavior_instance(const behavior_instance&) = delete;
+    behavior_instance& operator=(const behavior_instance&) = delete;
 
     // ------------------------------------------------------------ what anyone may ask
+    // (and what instance_core answers: state, failed, name, id, started_at, ...)
 
-    [[nodiscard]] constexpr borg::status state() const noexcept { return status_; }
-    [[nodiscard]] constexpr bool failed() const noexcept { return failed_; }
     [[nodiscard]] constexpr const reasons_type& reasons() const noexcept { return reasons_; }
     [[nodiscard]] constexpr const params_type& params() const noexcept { return params_; }
-    [[nodiscard]] constexpr std::string_view name() const noexcept { return name_; }
-    [[nodiscard]] constexpr std::uint32_t id() const noexcept { return id_; }
-    [[nodiscard]] constexpr seconds started_at() const noexcept { return started_at_; }
-    [[nodiscard]] constexpr bool stops_on_exception() const noexcept { return stop_on_exception_; }
-    /// The index of the implementation chosen at the last start (none before).
-    [[nodiscard]] constexpr std::size_t implementation_index() const noexcept { return implementation_; }
-    [[nodiscard]] constexpr std::string_view implementation_name() const noexcept {
-        if (implementation_ == none) return {};
-        return implementation_names()[implementation_];
-    }
-    [[nodiscard]] static constexpr std::array<std::string_view, implementation_count> implementation_names() noexcept {
-        return []<class... I>(type_list<I...>) {
-            return std::array<std::string_view, implementation_count>{I::name...};
-        }(implementations{});
-    }
-    [[nodiscard]] constexpr expr::child_state child_state() const noexcept {
-        return {status_ == status::running, status_ == status::finished, failed_};
+    [[nodiscard]] static constexpr const std::array<std::string_view, implementation_count>&
+    implementation_names() noexcept {
+        return implementation_names_v<Behavior>;
     }
 
     // ------------------------------------------------------------ what the parent does
 
     constexpr void init(std::string_view name, const params_type& p, bool stop_on_exception,
                         std::uint32_t id) noexcept {
-        name_ = name;
+        name_it(name, stop_on_exception, id);
         params_ = p;
-        stop_on_exception_ = stop_on_exception;
-        id_ = id;
     }
     constexpr void set_params(const params_type& p) noexcept { params_ = p; }
-    /// Moves the start time (the executive's first tick fixes the root's).
-    constexpr void restart_clock(seconds at) noexcept { started_at_ = at; }
-    constexpr void set_stop_on_exception(bool on) noexcept { stop_on_exception_ = on; }
 
     /// Chooses an implementation with B's selector and runs it.
     template <class RT>
     BORG_COLD void start(RT& rt) {
-        tried_ = 0;
-        retries_left_ = Behavior::retry_next;
+        begin_start(Behavior::retry_next);
         start_attempt(rt, {});
     }
 
@@ -171,21 +158,14 @@ public:
     template <class RT>
     BORG_COLD void stop(RT& rt, std::string_view why) {
         if (status_ != status::running) return;
-        stop_children(rt, "its parent stopped");
-        call_on_stop(rt);
-        status_ = status::stopped;
-        if (failed_) rt.template selector<Behavior>().record(implementation_, {false, rt.now() - started_at_});
-        rt.report(trace_event::stop, *this, why);
-        state_.reset();
+        end_run(rt, run_end::stopped, why);
     }
 
     /// Back to idle, so that it starts again when its precondition holds.
     template <class RT>
     BORG_COLD void restart(RT& rt) {
         stop(rt, "restarted");
-        status_ = status::idle;
-        failed_ = false;
-        timed_out_ = false;
+        become_idle();
         reasons_.clear();
     }
 
@@ -194,7 +174,7 @@ public:
     BORG_COLD void set_failed(RT& rt, failure_reason::kind_t kind, std::string_view text) {
         failed_ = true;
         if (reasons_.add({kind, text, rt.now()}))
-            rt.report(kind == failure_reason::exception ? trace_event::exception : trace_event::failure, *this, text);
+            report(rt, kind == failure_reason::exception ? trace_event::exception : trace_event::failure, text);
     }
 
     /// One tick of a running instance (see the top of this file).
@@ -223,23 +203,22 @@ public:
     }
 
 private:
+    /// How a run ends: its postcondition held, it was stopped, or it failed
+    /// and the next implementation replaces it (retry_next).
+    enum class run_end : std::uint8_t { finished, stopped, retried };
+
     /// One attempt: an implementation not tried yet in this start.
     template <class RT>
     BORG_COLD void start_attempt(RT& rt, std::string_view why) {
         const std::size_t choice = rt.template selector<Behavior>().choose(tried_);
         if (choice >= implementation_count) {
-            rt.report(trace_event::selection_refused, *this, "the selector chose no implementation");
+            report(rt, trace_event::selection_refused, "the selector chose no implementation");
             return;
         }
-        implementation_ = choice;
-        tried_ |= std::uint64_t{1} << choice;
-        status_ = status::running;
-        failed_ = false;
-        timed_out_ = false;
+        begin_attempt(choice, rt.now());
         reasons_.clear();
-        started_at_ = rt.now();
         emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
-        rt.report(trace_event::start, *this, why);
+        report(rt, trace_event::start, why);
         if constexpr (any_implementation_may_have_on_start) {
             with_implementation([&](auto& st) {
                 using I = typename std::remove_reference_t<decltype(st)>::declaration;
@@ -251,17 +230,32 @@ private:
         }
     }
 
+    /// The end of a run: running children stopped, on_stop (unless the
+    /// postcondition ended it), the selector told the outcome (a stop
+    /// without the failed flag teaches nothing), the event reported, the
+    /// implementation's storage freed.
+    template <class RT>
+    BORG_COLD void end_run(RT& rt, run_end how, std::string_view why) {
+        stop_children(rt, how == run_end::finished  ? "its parent finished"
+                          : how == run_end::stopped ? "its parent stopped"
+                                                    : "its parent tries another implementation");
+        if (how != run_end::finished) call_on_stop(rt);
+        if (how == run_end::finished) status_ = status::finished;
+        if (how == run_end::stopped) status_ = status::stopped;
+        if (how != run_end::stopped || failed_)
+            rt.template selector<Behavior>().record(implementation_,
+                                                    {how == run_end::finished && !failed_, rt.now() - started_at_});
+        report(rt, how == run_end::finished ? trace_event::finish : trace_event::stop, why);
+        state_.reset();
+    }
+
     /// retry_next: after a failure, the next best implementation not tried
     /// in this start replaces the failed one. True if one did.
     template <class RT>
     BORG_COLD bool retry_after_failure(RT& rt) {
-        if (retries_left_ == 0 || (tried_ | ~all_implementations) == ~std::uint64_t{0}) return false;
+        if (retries_left_ == 0 || tried_all(implementation_count)) return false;
         --retries_left_;
-        stop_children(rt, "its parent tries another implementation");
-        call_on_stop(rt);
-        rt.template selector<Behavior>().record(implementation_, {false, rt.now() - started_at_});
-        rt.report(trace_event::stop, *this, "failed; trying the next implementation");
-        state_.reset();
+        end_run(rt, run_end::retried, "failed; trying the next implementation");
         start_attempt(rt, "retry after a failure");
         return status_ == status::running;
     }
@@ -287,9 +281,6 @@ private:
         return (may_have_on_stop_v<typename I::type> || ...);
     }(implementations{});
 
-    static constexpr std::uint64_t all_implementations =
-        implementation_count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << implementation_count) - 1;
-
     template <class RT, class I>
     void tick_running(RT& rt, implementation_state<I>& st) {
         using memory_type = std::remove_cvref_t<decltype(rt.memory())>;
@@ -297,14 +288,11 @@ private:
 
         // 1. postcondition
         if (env.holds(Behavior::postcondition)) {
-            finish(rt);
+            end_run(rt, run_end::finished, {});
             return;
         }
         // 2. timeout
-        if (!timed_out_ && rt.now() - started_at_ > Behavior::timeout) {
-            timed_out_ = true;
-            set_failed(rt, failure_reason::timeout, "timeout");
-        }
+        if (times_out(rt.now(), Behavior::timeout)) set_failed(rt, failure_reason::timeout, "timeout");
         // 3. exceptions
         bool exception = false;
         if constexpr (exception_count != 0) {
@@ -317,37 +305,23 @@ private:
             return;
         }
         if (failed_ && retries_left_ != 0 && retry_after_failure(rt)) return;  // the check inline: the retry is cold
-        // 4. children, in declared order
-        tick_children(rt, st, env, std::make_index_sequence<child_count_v<I>>{});
+        // 4. children, in declared order: an idle one starts when its
+        //    precondition holds; each started one is ticked
+        if constexpr (child_count_v<I> != 0) {
+            boost::hana::unpack(children_of<I>(), [&](const auto&... declared) {
+                st.children.apply([&](auto&... child) {
+                    ((child.state() != status::idle || (env.holds(declared.precondition) && (child.start(rt), true))
+                          ? child.tick(rt)
+                          : void()),
+                     ...);
+                });
+            });
+        }
         // 5. update
         if constexpr (may_have_update_v<typename I::type>) {
             implementation_context<Behavior, I, RT> ctx{*this, st, rt};
             if constexpr (requires { st.implementation.update(ctx); }) st.implementation.update(ctx);
         }
-    }
-
-    template <class RT, class I, class Env, std::size_t... K>
-    void tick_children(RT& rt, implementation_state<I>& st, const Env& env, std::index_sequence<K...>) {
-        (tick_child<K>(rt, st, env), ...);
-    }
-
-    template <std::size_t K, class RT, class I, class Env>
-    void tick_child(RT& rt, implementation_state<I>& st, const Env& env) {
-        auto& child = child_at<K>(st.children);
-        if (child.state() == status::idle) {
-            if (!env.holds(boost::hana::at_c<K>(children_of<I>()).precondition)) return;
-            child.start(rt);
-        }
-        child.tick(rt);
-    }
-
-    template <class RT>
-    BORG_COLD void finish(RT& rt) {
-        stop_children(rt, "its parent finished");
-        status_ = status::finished;
-        rt.template selector<Behavior>().record(implementation_, {!failed_, rt.now() - started_at_});
-        rt.report(trace_event::finish, *this, {});
-        state_.reset();
     }
 
     template <class RT>
@@ -359,31 +333,42 @@ private:
 
     template <class RT, std::size_t... K>
     void emplace_implementation(RT& rt, std::index_sequence<K...>) {
-        (void)((implementation_ == K ? (emplace_one<K>(rt), true) : false) || ...);
+        if constexpr (sizeof...(K) == 1)
+            emplace_one<0>(rt);
+        else
+            (void)((implementation_ == K ? (emplace_one<K>(rt), true) : false) || ...);
     }
 
+    /// The K-th implementation's state, its children initialized from their declarations.
     template <std::size_t K, class RT>
     void emplace_one(RT& rt) {
         using I = type_at_t<implementations, K>;
         auto& st = state_.template emplace<K>();
-        init_children<I>(rt, st, std::make_index_sequence<child_count_v<I>>{});
+        if constexpr (child_count_v<I> != 0) {
+            boost::hana::unpack(children_of<I>(), [&](const auto&... declared) {
+                st.children.apply([&](auto&... child) {
+                    (child.init(declared.name, declared.params, declared.stop_on_exception, rt.next_id()), ...);
+                });
+            });
+        }
     }
 
-    template <class I, class RT, std::size_t... C>
-    void init_children(RT& rt, implementation_state<I>& st, std::index_sequence<C...>) {
-        (child_at<C>(st.children)
-             .init(boost::hana::at_c<C>(children_of<I>()).name, boost::hana::at_c<C>(children_of<I>()).params,
-                   boost::hana::at_c<C>(children_of<I>()).stop_on_exception, rt.next_id()),
-         ...);
-    }
-
+    /// f(state) for the running implementation's state, if one runs.
     template <class F>
     void with_implementation(F&& f) {
-        visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
+        if constexpr (implementation_count == 1) {
+            if (state_.index() == 1) f(state_.template get<0>());
+        } else {
+            visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
+        }
     }
     template <class F>
     void with_implementation(F&& f) const {
-        visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
+        if constexpr (implementation_count == 1) {
+            if (state_.index() == 1) f(*state_.template get_if<0>());
+        } else {
+            visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
+        }
     }
     template <class Self, class F, std::size_t... K>
     static void visit_implementation(Self& self, F& f, std::index_sequence<K...>) {
@@ -398,16 +383,6 @@ private:
         using type = one_of<implementation_state<I>...>;
     };
 
-    borg::status status_ = status::idle;
-    bool failed_ = false;
-    bool timed_out_ = false;  // the timeout reason is given (once per attempt)
-    bool stop_on_exception_ = false;
-    std::uint32_t id_ = 0;
-    std::size_t implementation_ = none;
-    std::uint64_t tried_ = 0;          // implementations tried in this start (bit i)
-    unsigned retries_left_ = 0;
-    seconds started_at_ = 0;
-    std::string_view name_ = Behavior::name;
     params_type params_{};
     reasons_type reasons_{};
     typename states_of<implementations>::type state_{};

@@ -3,6 +3,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string_view>
 
 #include "borg/time.hpp"
@@ -12,7 +13,7 @@ namespace borg {
 /// Each behavior instance is idle (not started, or restarted), running,
 /// finished (its postcondition held) or stopped (by its parent, by an
 /// exception it was asked to stop on, or by the executive).
-enum class status { idle, running, finished, stopped };
+enum class status : std::uint8_t { idle, running, finished, stopped };
 
 [[nodiscard]] constexpr std::string_view to_string(status s) noexcept {
     switch (s) {

@@ -5,9 +5,9 @@
 // template per element nested in the next would exceed the compilers'
 // instantiation depth (900 on g++) and cost time quadratic in the length.
 // Lookups go through overload resolution over indexed bases, concatenation
-// through a fold expression (or by index, for many lists), and
-// de-duplication through constexpr loops (no address comparisons: those are
-// not constant expressions under the sanitizers).
+// through fold expressions of at most sixteen lists, and de-duplication
+// through constexpr loops or a set of bases (no address comparisons: those
+// are not constant expressions under the sanitizers).
 #pragma once
 
 #include <array>
@@ -55,43 +55,37 @@ struct list_contains<type_list<Ts...>, T> : std::bool_constant<(std::is_same_v<T
 template <class... A, class... B>
 type_list<A..., B...> operator+(type_list<A...>, type_list<B...>);
 
-template <class... Lists>
-struct concat_folded {
-    using type = decltype((type_list<>{} + ... + Lists{}));
+/// Acc followed by the types of Lists, sixteen lists per step: a fold
+/// nests once per list (clang allows 256 levels), and looking lists up by
+/// index costs time quadratic in their number (g++ searches every base of
+/// an indexed list for each lookup); sixteen per step is neither.
+template <class Acc, class... Lists>
+struct concat_chunks {
+    using type = decltype(Acc{} + (type_list<>{} + ... + Lists{}));
 };
-
-/// The same for many lists (a fold nests once per list, and clang allows 256
-/// levels): the k-th type of the result is found by its list and place.
-template <class... Lists>
-struct concat_indexed {
-    static constexpr std::size_t sizes[] = {Lists::size...};
-    static constexpr std::size_t total = [] {
-        std::size_t n = 0;
-        for (std::size_t size : sizes) n += size;
-        return n;
-    }();
-    struct places_t {
-        std::array<std::size_t, total + 1> list{};
-        std::array<std::size_t, total + 1> at{};
-    };
-    static constexpr places_t places = [] {
-        places_t p{};
-        std::size_t k = 0;
-        for (std::size_t i = 0; i != sizeof...(Lists); ++i)
-            for (std::size_t j = 0; j != sizes[i]; ++j, ++k) {
-                p.list[k] = i;
-                p.at[k] = j;
-            }
-        return p;
-    }();
-    template <std::size_t... K>
-    static auto pick(std::index_sequence<K...>)
-        -> type_list<typename type_at<typename type_at<type_list<Lists...>, places.list[K]>::type, places.at[K]>::type...>;
-    using type = decltype(pick(std::make_index_sequence<total>{}));
+template <class Acc, class L0, class L1, class L2, class L3, class L4, class L5, class L6, class L7, class L8,
+          class L9, class L10, class L11, class L12, class L13, class L14, class L15, class... Rest>
+struct concat_chunks<Acc, L0, L1, L2, L3, L4, L5, L6, L7, L8, L9, L10, L11, L12, L13, L14, L15, Rest...> {
+    // the sixteen joined first, so that the (long) accumulated list is copied once per step
+    using chunk = decltype(L0{} + L1{} + L2{} + L3{} + L4{} + L5{} + L6{} + L7{} + L8{} + L9{} + L10{} + L11{} +
+                           L12{} + L13{} + L14{} + L15{});
+    using type = typename concat_chunks<decltype(Acc{} + chunk{}), Rest...>::type;
 };
 
 template <class... Lists>
-struct concat : std::conditional_t<(sizeof...(Lists) <= 32), concat_folded<Lists...>, concat_indexed<Lists...>> {};
+struct concat {
+    using type = typename concat_chunks<type_list<>, Lists...>::type;
+};
+
+/// type_list<T> when Keep, else type_list<>.
+template <bool Keep, class T>
+struct kept_if {
+    using type = type_list<>;
+};
+template <class T>
+struct kept_if<true, T> {
+    using type = type_list<T>;
+};
 
 /// The positions of the first occurrence of each type of Ts, in order
 /// (for short lists: it asks is_same for every pair).
@@ -148,20 +142,9 @@ struct merge_distinct {
 };
 template <class... A, class... B, class... Rest>
 struct merge_distinct<type_list<A...>, type_list<B...>, Rest...> {
-    struct kept_t {
-        std::array<std::size_t, sizeof...(B) + 1> at{};
-        std::size_t count = 0;
-    };
-    static constexpr kept_t kept = [] {
-        constexpr bool seen[] = {std::is_base_of_v<type_tag<B>, type_set<A...>>..., false};
-        kept_t r{};
-        for (std::size_t i = 0; i != sizeof...(B); ++i)
-            if (!seen[i]) r.at[r.count++] = i;
-        return r;
-    }();
-    template <std::size_t... K>
-    static auto pick(std::index_sequence<K...>) -> type_list<A..., typename type_at<type_list<B...>, kept.at[K]>::type...>;
-    using type = typename merge_distinct<decltype(pick(std::make_index_sequence<kept.count>{})), Rest...>::type;
+    using kept = typename concat_chunks<type_list<>,
+                                        typename kept_if<!std::is_base_of_v<type_tag<B>, type_set<A...>>, B>::type...>::type;
+    using type = typename merge_distinct<decltype(type_list<A...>{} + kept{}), Rest...>::type;
 };
 
 template <class List, class T>

@@ -1,0 +1,139 @@
+// borg/instance_core.hpp - what every behavior instance holds, whatever its
+// behavior: status, flags, start time, name, and the bookkeeping of a start,
+// a stop and a finish.
+//
+// behavior_instance<B> (borg/instance.hpp) derives from it and adds what
+// depends on B: parameters, failure reasons, the running implementation.
+// Keeping the rest here means a graph of a thousand behaviors compiles it
+// once, not a thousand times.
+#pragma once
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+#include "borg/attributes.hpp"
+#include "borg/expr/terminals.hpp"
+#include "borg/status.hpp"
+#include "borg/time.hpp"
+#include "borg/trace.hpp"
+
+namespace borg {
+
+/// What an instance knows of its behavior without being a template: the
+/// behavior's name and its implementations' names (one per behavior, static).
+struct behavior_facts {
+    std::string_view behavior;
+    const std::string_view* implementations = nullptr;
+    std::size_t implementation_count = 0;
+};
+
+namespace detail {
+template <class List>
+struct implementation_names_of;
+template <template <class...> class L, class... I>
+struct implementation_names_of<L<I...>> {
+    static constexpr std::array<std::string_view, sizeof...(I)> value{I::name...};
+};
+}  // namespace detail
+
+/// The names of behavior B's implementations, in declared order.
+template <class B>
+inline constexpr const auto& implementation_names_v = detail::implementation_names_of<typename B::implementations>::value;
+
+/// The facts of behavior B.
+template <class B>
+inline constexpr behavior_facts behavior_facts_v{B::name, implementation_names_v<B>.data(),
+                                                 implementation_names_v<B>.size()};
+
+class instance_core {
+public:
+    static constexpr std::size_t none = static_cast<std::size_t>(-1);
+
+    explicit constexpr instance_core(const behavior_facts& facts) noexcept
+        : facts_(&facts), name_(facts.behavior) {}
+
+    [[nodiscard]] constexpr borg::status state() const noexcept { return status_; }
+    [[nodiscard]] constexpr bool failed() const noexcept { return failed_; }
+    [[nodiscard]] constexpr std::string_view name() const noexcept { return name_; }
+    [[nodiscard]] constexpr std::string_view behavior_name() const noexcept { return facts_->behavior; }
+    [[nodiscard]] constexpr std::uint32_t id() const noexcept { return id_; }
+    [[nodiscard]] constexpr seconds started_at() const noexcept { return started_at_; }
+    [[nodiscard]] constexpr bool stops_on_exception() const noexcept { return stop_on_exception_; }
+    /// The index of the implementation chosen at the last start (none before).
+    [[nodiscard]] constexpr std::size_t implementation_index() const noexcept {
+        return implementation_ == no_implementation ? none : implementation_;
+    }
+    [[nodiscard]] constexpr std::string_view implementation_name() const noexcept {
+        if (implementation_ == no_implementation) return {};
+        return facts_->implementations[implementation_];
+    }
+    [[nodiscard]] constexpr expr::child_state child_state() const noexcept {
+        return {status_ == status::running, status_ == status::finished, failed_};
+    }
+
+    /// Moves the start time (the executive's first tick fixes the root's).
+    constexpr void restart_clock(seconds at) noexcept { started_at_ = at; }
+    constexpr void set_stop_on_exception(bool on) noexcept { stop_on_exception_ = on; }
+
+protected:
+    constexpr void name_it(std::string_view name, bool stop_on_exception, std::uint32_t id) noexcept {
+        name_ = name;
+        stop_on_exception_ = stop_on_exception;
+        id_ = id;
+    }
+
+    /// A new start: no implementation tried yet, `retries` retries allowed.
+    constexpr void begin_start(unsigned retries) noexcept {
+        tried_ = 0;
+        retries_left_ = retries;
+    }
+    /// Implementation `choice` runs from `now`; the flags of the last run are gone.
+    constexpr void begin_attempt(std::size_t choice, seconds now) noexcept {
+        implementation_ = static_cast<std::uint8_t>(choice);
+        tried_ |= std::uint64_t{1} << choice;
+        status_ = status::running;
+        failed_ = false;
+        timed_out_ = false;
+        started_at_ = now;
+    }
+    /// Back to idle, flags cleared (the caller clears its reasons).
+    constexpr void become_idle() noexcept {
+        status_ = status::idle;
+        failed_ = false;
+        timed_out_ = false;
+    }
+    /// True (once per attempt) when the run has taken longer than `timeout`.
+    [[nodiscard]] constexpr bool times_out(seconds now, seconds timeout) noexcept {
+        if (timed_out_ || !(now - started_at_ > timeout)) return false;
+        timed_out_ = true;
+        return true;
+    }
+    /// True when every one of `count` implementations was tried in this start.
+    [[nodiscard]] constexpr bool tried_all(std::size_t count) const noexcept {
+        const std::uint64_t all = count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
+        return (tried_ & all) == all;
+    }
+
+    template <class RT>
+    BORG_COLD void report(RT& rt, trace_event::kind_t kind, std::string_view detail) const {
+        rt.report(kind, *this, detail);
+    }
+
+    static constexpr std::uint8_t no_implementation = 0xFF;
+
+    borg::status status_ = status::idle;
+    bool failed_ = false;
+    bool timed_out_ = false;  // the timeout reason is given (once per attempt)
+    bool stop_on_exception_ = false;
+    std::uint8_t implementation_ = no_implementation;
+    unsigned retries_left_ = 0;
+    std::uint32_t id_ = 0;
+    std::uint64_t tried_ = 0;  // implementations tried in this start (bit i)
+    seconds started_at_ = 0;
+    const behavior_facts* facts_;
+    std::string_view name_;
+};
+
+}  // namespace borg
