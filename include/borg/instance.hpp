@@ -1,9 +1,11 @@
 // borg/instance.hpp - one behavior instance of the graph and its tick.
 //
-// An instance holds its status, failed flag and reasons, its parameters and
-// the state of its running implementation: the user's implementation object
-// and the instances of its children. The implementations of one behavior
-// share storage (borg::one_of): only one runs at a time.
+// An instance holds its status, flags, start time and name (instance_core,
+// the same class for every behavior), and what depends on its behavior: its
+// parameters, its failure reasons and the state of its running
+// implementation, i.e. the user's implementation object and the instances
+// of its children. The implementations of one behavior share storage
+// (borg::one_of): only one runs at a time.
 //
 // The tick of a running instance (see README "The tick"):
 //   1. postcondition true -> finished: running children are stopped, the
