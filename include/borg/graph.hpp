@@ -128,12 +128,15 @@ struct containment_check {
         else
             return containment_check<C, Path..., B>::value;
     }
-    template <class I>
-    static constexpr bool implementation_ok() {
-        return []<class... C>(type_list<C...>) { return (child_ok<I, C>() && ...); }(child_behaviors_t<I>{});
+    template <class I, class... C>
+    static constexpr bool children_ok(type_list<C...>) {
+        return (child_ok<I, C>() && ...);
     }
-    static constexpr bool value =
-        []<class... I>(type_list<I...>) { return (implementation_ok<I>() && ...); }(typename B::implementations{});
+    template <class... I>
+    static constexpr bool implementations_ok(type_list<I...>) {
+        return (children_ok<I>(child_behaviors_t<I>{}) && ...);
+    }
+    static constexpr bool value = implementations_ok(typename B::implementations{});
 };
 }  // namespace detail
 

@@ -25,7 +25,7 @@
 #include <type_traits>
 #include <utility>
 
-#include <boost/hana/unpack.hpp>
+#include <boost/hana/at.hpp>
 #include <boost/hana/length.hpp>
 
 #include "borg/child_slots.hpp"
@@ -48,6 +48,15 @@ template <class B, class I, class RT>
 class implementation_context;
 
 namespace detail {
+template <class Implementations>
+struct any_may_have_on_start;
+template <class... I>
+struct any_may_have_on_start<type_list<I...>> : std::bool_constant<(may_have_on_start_v<typename I::type> || ...)> {};
+template <class Implementations>
+struct any_may_have_on_stop;
+template <class... I>
+struct any_may_have_on_stop<type_list<I...>> : std::bool_constant<(may_have_on_stop_v<typename I::type> || ...)> {};
+
 template <class List>
 struct instances_of;
 template <class... C>
@@ -276,12 +285,8 @@ private:
         }
     }
 
-    static constexpr bool any_implementation_may_have_on_start = []<class... I>(type_list<I...>) {
-        return (may_have_on_start_v<typename I::type> || ...);
-    }(implementations{});
-    static constexpr bool any_implementation_may_have_on_stop = []<class... I>(type_list<I...>) {
-        return (may_have_on_stop_v<typename I::type> || ...);
-    }(implementations{});
+    static constexpr bool any_implementation_may_have_on_start = detail::any_may_have_on_start<implementations>::value;
+    static constexpr bool any_implementation_may_have_on_stop = detail::any_may_have_on_stop<implementations>::value;
 
     template <class RT, class I>
     void tick_running(RT& rt, implementation_state<I>& st) {
@@ -296,12 +301,7 @@ private:
         // 2. timeout
         if (times_out(rt.now(), Behavior::timeout)) set_failed(rt, failure_reason::timeout, "timeout");
         // 3. exceptions
-        bool exception = false;
-        if constexpr (exception_count != 0) {
-            boost::hana::unpack(Behavior::exceptions, [&](const auto&... e) {
-                ((env.holds(e) ? (exception = true, set_failed(rt, failure_reason::exception, e.text)) : void()), ...);
-            });
-        }
+        const bool exception = exceptions_hold(rt, env, std::make_index_sequence<exception_count>{});
         if (exception && stop_on_exception_) {
             stop(rt, "exception");
             return;
@@ -309,16 +309,7 @@ private:
         if (failed_ && retries_left_ != 0 && retry_after_failure(rt)) return;  // the check inline: the retry is cold
         // 4. children, in declared order: an idle one starts when its
         //    precondition holds; each started one is ticked
-        if constexpr (child_count_v<I> != 0) {
-            boost::hana::unpack(children_of<I>(), [&](const auto&... declared) {
-                st.children.apply([&](auto&... child) {
-                    ((child.state() != status::idle || (env.holds(declared.precondition) && (child.start(rt), true))
-                          ? child.tick(rt)
-                          : void()),
-                     ...);
-                });
-            });
-        }
+        tick_children(rt, st, env, std::make_index_sequence<child_count_v<I>>{});
         // 5. update
         if constexpr (may_have_update_v<typename I::type>) {
             implementation_context<Behavior, I, RT> ctx{*this, st, rt};
@@ -326,11 +317,50 @@ private:
         }
     }
 
+    // Member templates over index sequences, not generic lambdas or
+    // hana::unpack: g++ compiles a lambda in a member template of a class
+    // template much more slowly, and these exist once per behavior.
+
+    /// Sets the failed flag for each exception that holds; true if one did.
+    template <class RT, class Env, std::size_t... K>
+    bool exceptions_hold([[maybe_unused]] RT& rt, [[maybe_unused]] const Env& env, std::index_sequence<K...>) {
+        bool any = false;
+        ((env.holds(boost::hana::at_c<K>(Behavior::exceptions))
+              ? (any = true, set_failed(rt, failure_reason::exception, boost::hana::at_c<K>(Behavior::exceptions).text))
+              : void()),
+         ...);
+        return any;
+    }
+
+    /// An idle child starts when its precondition holds; each started one is ticked.
+    template <class RT, class I, class Env, std::size_t... K>
+    void tick_children([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
+                       [[maybe_unused]] const Env& env, std::index_sequence<K...>) {
+        ((child_at<K>(st.children).state() != status::idle ||
+                  (env.holds(boost::hana::at_c<K>(children_of<I>()).precondition) &&
+                   (child_at<K>(st.children).start(rt), true))
+              ? child_at<K>(st.children).tick(rt)
+              : void()),
+         ...);
+    }
+
     template <class RT>
     void stop_children(RT& rt, std::string_view why) {
-        with_implementation([&](auto& st) {
-            st.children.apply([&](auto&... child) { (child.stop(rt, why), ...); });
-        });
+        if constexpr (implementation_count == 1) {
+            using I = type_at_t<implementations, 0>;
+            if (state_.index() == 1)
+                stop_children_of(rt, state_.template get<0>(), why, std::make_index_sequence<child_count_v<I>>{});
+        } else {
+            with_implementation([&](auto& st) {
+                using I = typename std::remove_reference_t<decltype(st)>::declaration;
+                stop_children_of(rt, st, why, std::make_index_sequence<child_count_v<I>>{});
+            });
+        }
+    }
+    template <class RT, class I, std::size_t... K>
+    static void stop_children_of([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
+                                 [[maybe_unused]] std::string_view why, std::index_sequence<K...>) {
+        (child_at<K>(st.children).stop(rt, why), ...);
     }
 
     template <class RT, std::size_t... K>
@@ -345,14 +375,15 @@ private:
     template <std::size_t K, class RT>
     void emplace_one(RT& rt) {
         using I = type_at_t<implementations, K>;
-        auto& st = state_.template emplace<K>();
-        if constexpr (child_count_v<I> != 0) {
-            boost::hana::unpack(children_of<I>(), [&](const auto&... declared) {
-                st.children.apply([&](auto&... child) {
-                    (child.init(declared.name, declared.params, declared.stop_on_exception, rt.next_id()), ...);
-                });
-            });
-        }
+        init_children(rt, state_.template emplace<K>(), std::make_index_sequence<child_count_v<I>>{});
+    }
+    template <class RT, class I, std::size_t... C>
+    static void init_children([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
+                              std::index_sequence<C...>) {
+        (child_at<C>(st.children)
+             .init(boost::hana::at_c<C>(children_of<I>()).name, boost::hana::at_c<C>(children_of<I>()).params,
+                   boost::hana::at_c<C>(children_of<I>()).stop_on_exception, rt.next_id()),
+         ...);
     }
 
     /// f(state) for the running implementation's state, if one runs.
