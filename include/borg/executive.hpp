@@ -218,11 +218,8 @@ private:
     }
 
     /// Gives every m.wasever query of the graph its latch.
-    void watch_all() noexcept { watch_behaviors(behaviors{}); }
-    template <class... B>
-    void watch_behaviors(type_list<B...>) noexcept {
-        // an array, not a fold: a fold over a thousand behaviors nests too deep for clang
-        [[maybe_unused]] const bool done[] = {(watch_behavior<B>(), true)..., true};
+    void watch_all() noexcept {
+        for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) { watch_behavior<B>(); });
     }
     template <class B>
     void watch_behavior() noexcept {

@@ -344,18 +344,18 @@ private:
          ...);
     }
 
+    /// Stops the running implementation's children, if one runs.
     template <class RT>
     void stop_children(RT& rt, std::string_view why) {
-        if constexpr (implementation_count == 1) {
-            using I = type_at_t<implementations, 0>;
-            if (state_.index() == 1)
-                stop_children_of(rt, state_.template get<0>(), why, std::make_index_sequence<child_count_v<I>>{});
-        } else {
-            with_implementation([&](auto& st) {
-                using I = typename std::remove_reference_t<decltype(st)>::declaration;
-                stop_children_of(rt, st, why, std::make_index_sequence<child_count_v<I>>{});
-            });
-        }
+        stop_children_in(rt, why, std::make_index_sequence<implementation_count>{});
+    }
+    template <class RT, std::size_t... K>
+    void stop_children_in(RT& rt, std::string_view why, std::index_sequence<K...>) {
+        const std::size_t active = state_.index();
+        ((active == K + 1 ? stop_children_of(rt, state_.template get<K>(), why,
+                                             std::make_index_sequence<child_count_v<type_at_t<implementations, K>>>{})
+                          : void()),
+         ...);
     }
     template <class RT, class I, std::size_t... K>
     static void stop_children_of([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
@@ -365,10 +365,7 @@ private:
 
     template <class RT, std::size_t... K>
     void emplace_implementation(RT& rt, std::index_sequence<K...>) {
-        if constexpr (sizeof...(K) == 1)
-            emplace_one<0>(rt);
-        else
-            (void)((implementation_ == K ? (emplace_one<K>(rt), true) : false) || ...);
+        (void)((implementation_ == K ? (emplace_one<K>(rt), true) : false) || ...);
     }
 
     /// The K-th implementation's state, its children initialized from their declarations.

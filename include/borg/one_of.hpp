@@ -46,12 +46,6 @@ struct one_of_data {
         (void)((active == K + 1 ? (object<K>()->~type<K>(), true) : false) || ...);
     }
 
-    // Not zeroed: a user-provided constructor, so that value-initializing
-    // a one_of (or an implementation state holding the instances of its
-    // children, each with a one_of) leaves the storage alone rather than
-    // clearing the whole subtree's bytes at every start.
-    one_of_data() noexcept {}  // NOLINT(modernize-use-equals-default)
-
     alignas(Ts...) unsigned char storage[std::max({sizeof(Ts)...})];
     unsigned char active = 0;
 };
@@ -83,7 +77,10 @@ public:
     template <std::size_t K>
     using type = type_at_t<type_list<Ts...>, K>;
 
-    one_of() noexcept {}  // user-provided: value-initialization leaves the storage alone
+    // User-provided, so that value-initializing a one_of (as an instance's
+    // member, inside its parent's implementation state) leaves the storage
+    // alone rather than zeroing the whole subtree's bytes at every start.
+    one_of() noexcept {}
     one_of(const one_of&) = delete;
     one_of& operator=(const one_of&) = delete;
 
