@@ -91,6 +91,10 @@ struct instance_environment {
         return memory.template read<Key>();
     }
     template <class Key>
+    [[nodiscard]] BORG_INLINE constexpr auto read_fresh() const noexcept {
+        return memory.template read_fresh<Key>();
+    }
+    template <class Key>
     [[nodiscard]] BORG_INLINE constexpr bool fresh() const noexcept {
         return memory.template fresh<Key>();
     }
@@ -129,6 +133,8 @@ public:
     using implementations = typename Behavior::implementations;
     static constexpr std::size_t implementation_count = implementations::size;
     static_assert(implementation_count <= 64, "borg: a behavior has at most 64 implementations");
+    static_assert(Behavior::timeout > 0,  // no_timeout is +infinity
+                  "borg: a behavior's timeout must be a positive number of seconds, or borg::no_timeout");
     static constexpr std::size_t exception_count =
         decltype(boost::hana::length(Behavior::exceptions))::value;
     /// The timeout, each exception, and up to four set_failed reasons.
@@ -156,6 +162,8 @@ public:
         params_ = p;
     }
     constexpr void set_params(const params_type& p) noexcept { params_ = p; }
+    /// Moves the start time (the executive's first tick fixes the root's).
+    constexpr void restart_clock(seconds at) noexcept { start_clock(at, Behavior::timeout); }
 
     /// Chooses an implementation with B's selector and runs it.
     template <class RT>
@@ -226,7 +234,7 @@ private:
             report(rt, trace_event::selection_refused, "the selector chose no implementation");
             return;
         }
-        begin_attempt(choice, rt.now());
+        begin_attempt(choice, rt.now(), Behavior::timeout);
         reasons_.clear();
         emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
         report(rt, trace_event::start, why);
@@ -285,6 +293,8 @@ private:
         }
     }
 
+    /// retry_next needs a retry allowed and another implementation to try.
+    static constexpr bool may_retry = Behavior::retry_next != 0 && implementation_count > 1;
     static constexpr bool any_implementation_may_have_on_start = detail::any_may_have_on_start<implementations>::value;
     static constexpr bool any_implementation_may_have_on_stop = detail::any_may_have_on_stop<implementations>::value;
 
@@ -299,14 +309,18 @@ private:
             return;
         }
         // 2. timeout
-        if (times_out(rt.now(), Behavior::timeout)) set_failed(rt, failure_reason::timeout, "timeout");
+        if constexpr (Behavior::timeout != no_timeout) {
+            if (times_out(rt.now())) set_failed(rt, failure_reason::timeout, "timeout");
+        }
         // 3. exceptions
         const bool exception = exceptions_hold(rt, env, std::make_index_sequence<exception_count>{});
         if (exception && stop_on_exception_) {
             stop(rt, "exception");
             return;
         }
-        if (failed_ && retries_left_ != 0 && retry_after_failure(rt)) return;  // the check inline: the retry is cold
+        if constexpr (may_retry) {
+            if (failed_ && retries_left_ != 0 && retry_after_failure(rt)) return;  // the check inline: the retry is cold
+        }
         // 4. children, in declared order: an idle one starts when its
         //    precondition holds; each started one is ticked
         tick_children(rt, st, env, std::make_index_sequence<child_count_v<I>>{});

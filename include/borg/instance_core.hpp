@@ -11,12 +11,15 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <string_view>
 
 #include "borg/attributes.hpp"
+#include "borg/behavior_declaration.hpp"
 #include "borg/expr/terminals.hpp"
 #include "borg/status.hpp"
 #include "borg/time.hpp"
+#include "borg/time_bound.hpp"
 #include "borg/trace.hpp"
 
 namespace borg {
@@ -73,8 +76,6 @@ public:
         return {status_ == status::running, status_ == status::finished, failed_};
     }
 
-    /// Moves the start time (the executive's first tick fixes the root's).
-    constexpr void restart_clock(seconds at) noexcept { started_at_ = at; }
     constexpr void set_stop_on_exception(bool on) noexcept { stop_on_exception_ = on; }
 
 protected:
@@ -90,24 +91,31 @@ protected:
         retries_left_ = retries;
     }
     /// Implementation `choice` runs from `now`; the flags of the last run are gone.
-    constexpr void begin_attempt(std::size_t choice, seconds now) noexcept {
+    constexpr void begin_attempt(std::size_t choice, seconds now, seconds timeout) noexcept {
         implementation_ = static_cast<std::uint8_t>(choice);
         tried_ |= std::uint64_t{1} << choice;
         status_ = status::running;
         failed_ = false;
-        timed_out_ = false;
-        started_at_ = now;
+        start_clock(now, timeout);
+    }
+    /// The run's clock starts at `at`: it times out once now - at > timeout.
+    constexpr void start_clock(seconds at, seconds timeout) noexcept {
+        started_at_ = at;
+        // now > deadline_ exactly when now - at > timeout (borg/time_bound.hpp);
+        // from -inf every time but -inf is later than the timeout
+        deadline_ = timeout == no_timeout ? std::numeric_limits<double>::quiet_NaN()
+                    : at == never         ? never
+                                          : detail::last_within(at, timeout);
     }
     /// Back to idle, flags cleared (the caller clears its reasons).
     constexpr void become_idle() noexcept {
         status_ = status::idle;
         failed_ = false;
-        timed_out_ = false;
     }
-    /// True (once per attempt) when the run has taken longer than `timeout`.
-    [[nodiscard]] constexpr bool times_out(seconds now, seconds timeout) noexcept {
-        if (timed_out_ || !(now - started_at_ > timeout)) return false;
-        timed_out_ = true;
+    /// True (once per attempt) when the run has taken longer than its timeout.
+    [[nodiscard]] BORG_INLINE constexpr bool times_out(seconds now) noexcept {
+        if (!(now > deadline_)) return false;
+        deadline_ = std::numeric_limits<double>::quiet_NaN();  // the timeout reason is given once per attempt
         return true;
     }
     /// True when every one of `count` implementations was tried in this start.
@@ -125,13 +133,13 @@ protected:
 
     borg::status status_ = status::idle;
     bool failed_ = false;
-    bool timed_out_ = false;  // the timeout reason is given (once per attempt)
     bool stop_on_exception_ = false;
     std::uint8_t implementation_ = no_implementation;
     unsigned retries_left_ = 0;
     std::uint32_t id_ = 0;
     std::uint64_t tried_ = 0;  // implementations tried in this start (bit i)
     seconds started_at_ = 0;
+    seconds deadline_ = std::numeric_limits<double>::quiet_NaN();  // NaN: no timeout to come
     const behavior_facts* facts_;
     std::string_view name_;
 };

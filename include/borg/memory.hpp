@@ -24,6 +24,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <tuple>
@@ -34,6 +35,7 @@
 #include "borg/expr/reads_parameter.hpp"
 #include "borg/memory_schema.hpp"
 #include "borg/time.hpp"
+#include "borg/time_bound.hpp"
 #include "borg/type_list.hpp"
 
 namespace borg {
@@ -99,8 +101,17 @@ template <class Key>
 struct key_slot {
     typename Key::type value{};
     seconds written_at = never;
+    seconds fresh_until = std::numeric_limits<double>::quiet_NaN();  // last_within(written_at, freshness)
     bool written = false;
 };
+
+/// Whether every key of Keys has a positive, finite freshness (what borg-gen
+/// accepts; detail::last_within needs it).
+template <class Keys>
+struct freshness_is_valid;
+template <class... Keys>
+struct freshness_is_valid<type_list<Keys...>>
+    : std::bool_constant<((Keys::freshness > 0 && Keys::freshness < std::numeric_limits<double>::infinity()) && ...)> {};
 
 template <class Keys>
 struct key_slots;
@@ -119,6 +130,8 @@ class memory {
 public:
     using schema = Schema;
     using keys = typename Schema::keys;
+    static_assert(detail::freshness_is_valid<keys>::value,
+                  "borg memory: every memory key's freshness must be a positive, finite number of seconds");
 
     constexpr memory() noexcept = default;
 
@@ -148,6 +161,7 @@ public:
             slot.value = v;
         }
         slot.written_at = at;
+        slot.fresh_until = detail::last_within(at, Key::freshness);
         slot.written = true;
         update_latches<Key>();
         return write_status::ok;
@@ -254,10 +268,19 @@ public:
         return expr::known(static_cast<V>(slot.value));
     }
 
+    /// The value of Key, read inside m.isnow(e) once every key e reads is
+    /// fresh: a fresh key was written, so it is known.
+    template <class Key>
+    [[nodiscard]] BORG_INLINE constexpr expr::maybe<expr::condition_value_t<typename Key::type>> read_fresh()
+        const noexcept {
+        using V = expr::condition_value_t<typename Key::type>;
+        return expr::known(static_cast<V>(std::get<detail::key_slot<Key>>(slots_).value));
+    }
+
+    /// now - stamp <= Key::freshness, as one comparison (see borg/time_bound.hpp).
     template <class Key>
     [[nodiscard]] BORG_INLINE constexpr bool fresh() const noexcept {
-        const auto& slot = std::get<detail::key_slot<Key>>(slots_);
-        return slot.written && now_ - slot.written_at <= Key::freshness;
+        return now_ <= std::get<detail::key_slot<Key>>(slots_).fresh_until;
     }
 
     template <class Q>

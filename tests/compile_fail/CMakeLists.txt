@@ -50,6 +50,8 @@ set(borg_compile_fail_cases
     "borg condition: 'self.<parameter>' is evaluated for a behavior whose parameter struct is not the one the parameter belongs to"
   param_env_params_by_value
     "borg condition: env.params() must return a reference to the parameter struct"
+  freshness_not_finite
+    "borg memory: every memory key's freshness must be a positive, finite number of seconds"
 )
 
 # Boost's headers, unless the compiler searches that directory anyway

@@ -17,7 +17,8 @@ set(cases
   "contains_itself|borg graph: a behavior contains itself"
   "precondition_missing_child|borg graph: a condition names a child that this implementation does not have"
   "postcondition_missing_child|borg graph: a condition names a child that this implementation does not have"
-  "memory_wrong_type|borg memory: the value written has the wrong type for this key")
+  "memory_wrong_type|borg memory: the value written has the wrong type for this key"
+  "timeout_not_positive|borg: a behavior's timeout must be a positive number of seconds, or borg::no_timeout")
 foreach(entry IN LISTS cases)
   string(REPLACE "|" ";" parts "${entry}")
   list(GET parts 0 case)

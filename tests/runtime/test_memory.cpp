@@ -124,3 +124,59 @@ TEST_CASE("writing a NaN into a float key is refused: the old value stays") {
     exec.tick(0.2);
     CHECK(exec.status() == borg::status::finished);  // 2.0 > 1.0: a NaN would have made it false
 }
+
+// The memory keeps, for each key, the last moment its value is fresh
+// (computed at the write), so that m.isnow tests a key with one comparison.
+// That must be the documented test, now - stamp <= freshness in double
+// arithmetic, for every now: checked around the boundary and at the edges.
+TEST_CASE("freshness: now <= last_within(stamp, f) exactly when now - stamp <= f") {
+    const double inf = std::numeric_limits<double>::infinity();
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double stamps[] = {0.0, -0.0, 0.1, 0.3, 1.0 / 3.0, 1e-300, -1e-300, 4.9e-324, 1e6 + 0.1, -7.25,
+                             123456789.123, 1e15 + 0.5, 9.007199254740993e15, -1e300, 1e300,
+                             std::numeric_limits<double>::max(), -std::numeric_limits<double>::max(), inf, -inf, nan};
+    const double windows[] = {0.5, 0.3, 0.1, 5.0, 1e-9, 4.9e-324, 1e300, std::numeric_limits<double>::max()};
+    std::size_t checked = 0;
+    for (const double at : stamps) {
+        for (const double f : windows) {
+            const double until = borg::detail::last_within(at, f);
+            const double near[] = {at + f, at, at - f, 0.0, inf, -inf, nan, until};
+            for (double centre : near) {
+                // centre and the 8 doubles either side of it
+                double t = centre;
+                for (int k = 0; k < 8 && std::isfinite(t); ++k) t = borg::detail::next_down(t);
+                for (int k = 0; k < 17; ++k) {
+                    INFO("stamp " << at << ", freshness " << f << ", now " << t);
+                    CHECK((t <= until) == (t - at <= f));
+                    ++checked;
+                    if (!std::isfinite(t)) break;
+                    t = borg::detail::next_up(t);
+                }
+            }
+        }
+    }
+    CHECK(checked > 10000);
+}
+
+TEST_CASE("m.isnow at the freshness boundary: a key stamped at s is fresh while now - s <= freshness") {
+    rtt::reset();
+    rtt::logged_executive<rt::fresh_wait> exec;  // m.isnow(seen == true and level > 0), seen: 0.5 s
+    auto& m = exec.memory();
+    const auto seen_is_fresh = borg::isnow(rt::mem::seen == true);
+    for (const double stamp : {0.1, 0.7, 1.0 / 3.0, 1000.3}) {
+        m.write<rt::keys::seen>(true, stamp);
+        for (double now = stamp + 0.5 - 4e-16 * (1 + stamp); now < stamp + 0.5 + 4e-16 * (1 + stamp);
+             now = borg::detail::next_up(now)) {
+            m.set_now(now);
+            INFO("stamp " << stamp << ", now " << now);
+            CHECK(m.holds(seen_is_fresh) == (now - stamp <= 0.5));
+        }
+    }
+    m.set_now(0.0);
+    m.write<rt::keys::seen>(true, 1.0);  // a stamp after now: fresh (now - stamp < 0)
+    CHECK(m.holds(seen_is_fresh));
+    m.write<rt::keys::seen>(true, -std::numeric_limits<double>::infinity());  // never: stale whatever now is
+    CHECK_FALSE(m.holds(seen_is_fresh));
+    m.set_now(-std::numeric_limits<double>::infinity());
+    CHECK_FALSE(m.holds(seen_is_fresh));
+}

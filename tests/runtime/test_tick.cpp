@@ -224,6 +224,27 @@ TEST_CASE("a postcondition of False never finishes") {
     CHECK(rtt::lines_starting("finish").empty());
 }
 
+TEST_CASE("the timeout at its boundary: failed exactly when now - start > timeout, in double arithmetic") {
+    // The deadline is computed at the start (borg/time_bound.hpp); it must
+    // agree with the subtraction for starts where rounding matters.
+    for (const double start : {0.1, 0.3, 1.0 / 3.0, 7.7, 1e6 + 0.1}) {
+        rtt::reset();
+        rtt::logged_executive<rt::slow> exec;  // timeout 1.0
+        exec.tick(start);
+        exec.start();
+        double now = start + 1.0;
+        for (int k = 0; k < 4; ++k) now = borg::detail::next_down(now);
+        bool failed = false;
+        for (int k = 0; k < 9 && !failed; ++k, now = borg::detail::next_up(now)) {
+            exec.tick(now);
+            INFO("start " << start << ", now " << now);
+            failed = now - start > 1.0;
+            CHECK(exec.failed() == failed);
+        }
+        CHECK(failed);
+    }
+}
+
 TEST_CASE("a now earlier than the last tick: reported, and no time passes") {
     rtt::reset();
     rtt::logged_executive<rt::clocked> exec;  // timeout 1.0

@@ -39,6 +39,28 @@ struct all_fresh<type_list<Keys...>> {
         return (env.template fresh<Keys>() && ...);
     }
 };
+
+/// What e in m.isnow(e) is evaluated on once every key e reads is fresh: a
+/// fresh key was written, so its value is read without checking that. An
+/// environment offers this with read_fresh<Key>() (the memory and the
+/// executive's do); on any other, e is evaluated on the environment itself.
+template <class Env>
+struct fresh_keys_view {
+    const Env& env;
+    template <class Key>
+    BORG_INLINE constexpr auto read() const noexcept {
+        return env.template read_fresh<Key>();
+    }
+    BORG_INLINE constexpr decltype(auto) params() const noexcept { return env.params(); }
+};
+
+template <class E, class Env>
+BORG_INLINE constexpr auto eval_on_fresh_keys(const E& e, const Env& env) noexcept {
+    if constexpr (requires { env.template read_fresh<type_at_t<keys_read_t<E>, 0>>(); })
+        return e.eval(fresh_keys_view<Env>{env});
+    else
+        return e.eval(env);
+}
 }  // namespace detail
 
 /// m.isnow(e)
@@ -54,8 +76,8 @@ struct isnow_query {
 
     template <class Env>
     BORG_INLINE constexpr maybe<bool> eval(const Env& env) const noexcept {
-        if (!detail::all_fresh<keys_read>::in(env)) return known(false);
-        const auto v = inner.eval(env);
+        if (!detail::all_fresh<keys_read>::in(env)) [[unlikely]] return known(false);
+        const auto v = detail::eval_on_fresh_keys(inner, env);
         return known(v.known && v.value);
     }
 };
