@@ -57,6 +57,21 @@ struct any_may_have_on_stop;
 template <class... I>
 struct any_may_have_on_stop<type_list<I...>> : std::bool_constant<(may_have_on_stop_v<typename I::type> || ...)> {};
 
+template <class Implementations>
+struct any_has_children;
+template <class... I>
+struct any_has_children<type_list<I...>> : std::bool_constant<((child_count_v<I> != 0) || ...)> {};
+
+/// A selector of type S as the shared rare paths call it: one pair of
+/// functions per selector type, whatever the number of behaviors using it.
+template <class S>
+struct erased_selector {
+    static std::size_t choose(void* s, std::uint64_t excluded) noexcept { return static_cast<S*>(s)->choose(excluded); }
+    static void record(void* s, std::size_t i, const select::outcome& o) noexcept {
+        static_cast<S*>(s)->record(i, o);
+    }
+};
+
 template <class List>
 struct instances_of;
 template <class... C>
@@ -70,10 +85,10 @@ struct instances_of<type_list<C...>> {
 template <class I>
 struct implementation_state {
     using declaration = I;
-    // user-provided, so that value-initializing a state (at every start)
-    // initializes its members rather than first zeroing all of its bytes,
-    // which hold the whole subtree of instances below it
-    constexpr implementation_state() noexcept(std::is_nothrow_default_constructible_v<typename I::type>) {}
+    // An aggregate, without a constructor of its own to compile per
+    // implementation: one_of::emplace builds it with `{}`, member by member,
+    // rather than value-initializing it (which would first zero all of its
+    // bytes, the whole subtree of instances below it, at every start).
     typename I::type implementation{};
     typename detail::instances_of<child_behaviors_t<I>>::type children{};
 };
@@ -165,25 +180,26 @@ public:
     /// Moves the start time (the executive's first tick fixes the root's).
     constexpr void restart_clock(seconds at) noexcept { start_clock(at, Behavior::timeout); }
 
+    // The rare paths are instance_core's, shared by all behaviors (see
+    // borg/instance_core.hpp); these only hand it B's steps and selector.
+
     /// Chooses an implementation with B's selector and runs it.
     template <class RT>
     BORG_COLD void start(RT& rt) {
-        begin_start(Behavior::retry_next);
-        start_attempt(rt, {});
+        start_run(rt, access(rt));
     }
 
     /// Stops this instance, its running children first. A stop with the
     /// failed flag teaches the selector a failure; one without teaches nothing.
     template <class RT>
     BORG_COLD void stop(RT& rt, std::string_view why) {
-        if (status_ != status::running) return;
-        end_run(rt, run_end::stopped, why);
+        stop_run(rt, access(rt), why);
     }
 
     /// Back to idle, so that it starts again when its precondition holds.
     template <class RT>
     BORG_COLD void restart(RT& rt) {
-        stop(rt, "restarted");
+        stop_run(rt, access(rt), "restarted");
         become_idle();
         reasons_.clear();
     }
@@ -191,9 +207,7 @@ public:
     /// Sets the failed flag with a reason.
     template <class RT>
     BORG_COLD void set_failed(RT& rt, failure_reason::kind_t kind, std::string_view text) {
-        failed_ = true;
-        if (reasons_.add({kind, text, rt.now()}))
-            report(rt, kind == failure_reason::exception ? trace_event::exception : trace_event::failure, text);
+        fail(rt, reasons_.sink(), kind, text);
     }
 
     /// One tick of a running instance (see the top of this file).
@@ -222,75 +236,54 @@ public:
     }
 
 private:
-    /// How a run ends: its postcondition held, it was stopped, or it failed
-    /// and the next implementation replaces it (retry_next).
-    enum class run_end : std::uint8_t { finished, stopped, retried };
-
-    /// One attempt: an implementation not tried yet in this start.
+    /// B's steps for the shared rare paths, and where B's selector is.
     template <class RT>
-    BORG_COLD void start_attempt(RT& rt, std::string_view why) {
-        const std::size_t choice = rt.template selector<Behavior>().choose(tried_);
-        if (choice >= implementation_count) {
-            report(rt, trace_event::selection_refused, "the selector chose no implementation");
-            return;
-        }
-        begin_attempt(choice, rt.now(), Behavior::timeout);
-        reasons_.clear();
-        emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
-        report(rt, trace_event::start, why);
-        if constexpr (any_implementation_may_have_on_start) {
-            with_implementation([&](auto& st) {
-                using I = typename std::remove_reference_t<decltype(st)>::declaration;
-                if constexpr (may_have_on_start_v<typename I::type>) {
-                    implementation_context<Behavior, I, RT> ctx{*this, st, rt};
-                    if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
-                }
-            });
-        }
+    behavior_access<RT> access(RT& rt) noexcept {
+        return {&steps<RT>, &rt.template selector<Behavior>()};
     }
 
-    /// The end of a run: running children stopped, on_stop (unless the
-    /// postcondition ended it), the selector told the outcome (a stop
-    /// without the failed flag teaches nothing), the event reported, the
-    /// implementation's storage freed.
+    /// The postcondition held (out of the tick's line).
     template <class RT>
-    BORG_COLD void end_run(RT& rt, run_end how, std::string_view why) {
-        stop_children(rt, how == run_end::finished  ? "its parent finished"
-                          : how == run_end::stopped ? "its parent stopped"
-                                                    : "its parent tries another implementation");
-        if (how != run_end::finished) call_on_stop(rt);
-        if (how == run_end::finished) status_ = status::finished;
-        if (how == run_end::stopped) status_ = status::stopped;
-        if (how != run_end::stopped || failed_)
-            rt.template selector<Behavior>().record(implementation_,
-                                                    {how == run_end::finished && !failed_, rt.now() - started_at_});
-        report(rt, how == run_end::finished ? trace_event::finish : trace_event::stop, why);
-        state_.reset();
+    BORG_COLD void finish(RT& rt) {
+        end_run(rt, access(rt), run_end::finished, {});
     }
 
-    /// retry_next: after a failure, the next best implementation not tried
-    /// in this start replaces the failed one. True if one did.
     template <class RT>
-    BORG_COLD bool retry_after_failure(RT& rt) {
-        if (retries_left_ == 0 || tried_all(implementation_count)) return false;
-        --retries_left_;
-        end_run(rt, run_end::retried, "failed; trying the next implementation");
-        start_attempt(rt, "retry after a failure");
-        return status_ == status::running;
+    using selector_type = std::remove_reference_t<decltype(std::declval<RT&>().template selector<Behavior>())>;
+
+    static behavior_instance& self(instance_core& core) noexcept { return static_cast<behavior_instance&>(core); }
+
+    /// The steps (each compiled once per behavior, called through `steps`).
+    template <class RT>
+    static void emplace_chosen(instance_core& core, RT& rt) {
+        behavior_instance& i = self(core);
+        i.reasons_.clear();
+        i.emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
+    }
+    static void reset_state(instance_core& core) noexcept { self(core).state_.reset(); }
+
+    template <class RT>
+    static void call_on_start(instance_core& core, RT& rt) {
+        behavior_instance& i = self(core);
+        i.with_implementation([&](auto& st) {
+            using I = typename std::remove_reference_t<decltype(st)>::declaration;
+            if constexpr (may_have_on_start_v<typename I::type>) {
+                implementation_context<Behavior, I, RT> ctx{i, st, rt};
+                if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
+            }
+        });
     }
 
-    /// The running implementation's on_stop(ctx), if it has one.
     template <class RT>
-    void call_on_stop(RT& rt) {
-        if constexpr (any_implementation_may_have_on_stop) {
-            with_implementation([&](auto& st) {
-                using I = typename std::remove_reference_t<decltype(st)>::declaration;
-                if constexpr (may_have_on_stop_v<typename I::type>) {
-                    implementation_context<Behavior, I, RT> ctx{*this, st, rt};
-                    if constexpr (requires { st.implementation.on_stop(ctx); }) st.implementation.on_stop(ctx);
-                }
-            });
-        }
+    static void call_on_stop(instance_core& core, RT& rt) {
+        behavior_instance& i = self(core);
+        i.with_implementation([&](auto& st) {
+            using I = typename std::remove_reference_t<decltype(st)>::declaration;
+            if constexpr (may_have_on_stop_v<typename I::type>) {
+                implementation_context<Behavior, I, RT> ctx{i, st, rt};
+                if constexpr (requires { st.implementation.on_stop(ctx); }) st.implementation.on_stop(ctx);
+            }
+        });
     }
 
     /// retry_next needs a retry allowed and another implementation to try.
@@ -305,7 +298,7 @@ private:
 
         // 1. postcondition
         if (env.holds(Behavior::postcondition)) {
-            end_run(rt, run_end::finished, {});
+            finish(rt);
             return;
         }
         // 2. timeout
@@ -319,7 +312,7 @@ private:
             return;
         }
         if constexpr (may_retry) {
-            if (failed_ && retries_left_ != 0 && retry_after_failure(rt)) return;  // the check inline: the retry is cold
+            if (failed_ && retries_left_ != 0 && retry_run(rt, access(rt))) return;  // the check inline: the retry is cold
         }
         // 4. children, in declared order: an idle one starts when its
         //    precondition holds; each started one is ticked
@@ -360,8 +353,8 @@ private:
 
     /// Stops the running implementation's children, if one runs.
     template <class RT>
-    void stop_children(RT& rt, std::string_view why) {
-        stop_children_in(rt, why, std::make_index_sequence<implementation_count>{});
+    static void stop_children(instance_core& core, RT& rt, std::string_view why) {
+        self(core).stop_children_in(rt, why, std::make_index_sequence<implementation_count>{});
     }
     template <class RT, std::size_t... K>
     void stop_children_in(RT& rt, std::string_view why, std::index_sequence<K...>) {
@@ -377,16 +370,15 @@ private:
         (child_at<K>(st.children).stop(rt, why), ...);
     }
 
+    /// The chosen implementation's state, its children initialized from their declarations.
     template <class RT, std::size_t... K>
     void emplace_implementation(RT& rt, std::index_sequence<K...>) {
-        (void)((implementation_ == K ? (emplace_one<K>(rt), true) : false) || ...);
-    }
-
-    /// The K-th implementation's state, its children initialized from their declarations.
-    template <std::size_t K, class RT>
-    void emplace_one(RT& rt) {
-        using I = type_at_t<implementations, K>;
-        init_children(rt, state_.template emplace<K>(), std::make_index_sequence<child_count_v<I>>{});
+        (void)((implementation_ == K
+                    ? (init_children(rt, state_.template emplace<K>(),
+                                     std::make_index_sequence<child_count_v<type_at_t<implementations, K>>>{}),
+                       true)
+                    : false) ||
+               ...);
     }
     template <class RT, class I, std::size_t... C>
     static void init_children([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
@@ -425,6 +417,38 @@ private:
     template <class... I>
     struct states_of<type_list<I...>> {
         using type = one_of<implementation_state<I>...>;
+    };
+
+    // A step that no implementation of B needs is null, and not instantiated.
+    template <class RT>
+    static constexpr auto on_start_step() noexcept {
+        if constexpr (any_implementation_may_have_on_start) return &call_on_start<RT>;
+        else return static_cast<void (*)(instance_core&, RT&)>(nullptr);
+    }
+    template <class RT>
+    static constexpr auto on_stop_step() noexcept {
+        if constexpr (any_implementation_may_have_on_stop) return &call_on_stop<RT>;
+        else return static_cast<void (*)(instance_core&, RT&)>(nullptr);
+    }
+    template <class RT>
+    static constexpr auto stop_children_step() noexcept {
+        if constexpr (detail::any_has_children<implementations>::value) return &stop_children<RT>;
+        else return static_cast<void (*)(instance_core&, RT&, std::string_view)>(nullptr);
+    }
+
+    /// B's steps, for the rare paths of instance_core.
+    template <class RT>
+    static constexpr behavior_steps<RT> steps{
+        implementation_count,
+        Behavior::retry_next,
+        Behavior::timeout,
+        &emplace_chosen<RT>,
+        on_start_step<RT>(),
+        on_stop_step<RT>(),
+        stop_children_step<RT>(),
+        &reset_state,
+        &detail::erased_selector<selector_type<RT>>::choose,
+        &detail::erased_selector<selector_type<RT>>::record,
     };
 
     params_type params_{};

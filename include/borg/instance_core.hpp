@@ -5,7 +5,12 @@
 // behavior_instance<B> (borg/instance.hpp) derives from it and adds what
 // depends on B: parameters, failure reasons, the running implementation.
 // Keeping the rest here means a graph of a thousand behaviors compiles it
-// once, not a thousand times.
+// once, not a thousand times. That includes the rare paths themselves (a
+// start, its retries, the end of a run, a failure): they are written here
+// once per runtime type and reach what depends on B through B's table of
+// steps (behavior_steps), so that per behavior only those steps are
+// compiled. The optimizer's time on a large graph is mostly per-behavior
+// code; the tick stays in behavior_instance<B>, without indirect calls.
 #pragma once
 
 #include <array>
@@ -17,6 +22,7 @@
 #include "borg/attributes.hpp"
 #include "borg/behavior_declaration.hpp"
 #include "borg/expr/terminals.hpp"
+#include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
 #include "borg/time.hpp"
 #include "borg/time_bound.hpp"
@@ -49,6 +55,42 @@ inline constexpr const auto& implementation_names_v = detail::implementation_nam
 template <class B>
 inline constexpr behavior_facts behavior_facts_v{B::name, implementation_names_v<B>.data(),
                                                  implementation_names_v<B>.size()};
+
+class instance_core;
+
+/// The rare steps of a run that depend on behavior B, for the code that
+/// instance_core shares among all behaviors (one table per behavior and
+/// runtime type RT, filled in by behavior_instance<B>). Steps that no
+/// implementation of B needs are null, and cost neither code nor a call.
+template <class RT>
+struct behavior_steps {
+    std::size_t implementation_count;
+    unsigned retry_next;
+    seconds timeout;
+    /// Clears the reasons, then builds the state of the implementation
+    /// begin_attempt chose, its children named and numbered.
+    void (*emplace)(instance_core&, RT&);
+    /// The running implementation's on_start(ctx) / on_stop(ctx); null
+    /// when no implementation of B may have one.
+    void (*on_start)(instance_core&, RT&);
+    void (*on_stop)(instance_core&, RT&);
+    /// Stops the running implementation's children; null when no
+    /// implementation of B has children.
+    void (*stop_children)(instance_core&, RT&, std::string_view why);
+    /// Destroys the running implementation's state.
+    void (*reset)(instance_core&) noexcept;
+    /// B's selector (see behavior_access), through code shared by all
+    /// behaviors whose selectors have the same type.
+    std::size_t (*choose)(void* selector, std::uint64_t excluded) noexcept;
+    void (*record)(void* selector, std::size_t implementation, const select::outcome&) noexcept;
+};
+
+/// B's steps and B's selector: what the shared rare paths are given.
+template <class RT>
+struct behavior_access {
+    const behavior_steps<RT>* steps;
+    void* selector;
+};
 
 class instance_core {
 public:
@@ -127,6 +169,83 @@ protected:
     template <class RT>
     BORG_COLD void report(RT& rt, trace_event::kind_t kind, std::string_view detail) const {
         rt.report(kind, *this, detail);
+    }
+
+    // ------------------------------------------------------------ the rare paths, shared
+    // Templates on the runtime type only: compiled once per executive type,
+    // whatever the number of behaviors.
+
+    /// How a run ends: its postcondition held, it was stopped, or it failed
+    /// and the next implementation replaces it (retry_next).
+    enum class run_end : std::uint8_t { finished, stopped, retried };
+
+    /// Chooses an implementation with B's selector and runs it.
+    template <class RT>
+    BORG_COLD void start_run(RT& rt, behavior_access<RT> b) {
+        begin_start(b.steps->retry_next);
+        start_attempt(rt, b, {});
+    }
+
+    /// One attempt: an implementation not tried yet in this start.
+    template <class RT>
+    BORG_COLD void start_attempt(RT& rt, behavior_access<RT> b, std::string_view why) {
+        const std::size_t choice = b.steps->choose(b.selector, tried_);
+        if (choice >= b.steps->implementation_count) {
+            report(rt, trace_event::selection_refused, "the selector chose no implementation");
+            return;
+        }
+        begin_attempt(choice, rt.now(), b.steps->timeout);
+        b.steps->emplace(*this, rt);
+        report(rt, trace_event::start, why);
+        if (b.steps->on_start != nullptr) b.steps->on_start(*this, rt);
+    }
+
+    /// Stops this instance, its running children first. A stop with the
+    /// failed flag teaches the selector a failure; one without teaches nothing.
+    template <class RT>
+    BORG_COLD void stop_run(RT& rt, behavior_access<RT> b, std::string_view why) {
+        if (status_ != status::running) return;
+        end_run(rt, b, run_end::stopped, why);
+    }
+
+    /// The end of a run: running children stopped, on_stop (unless the
+    /// postcondition ended it), the selector told the outcome (a stop
+    /// without the failed flag teaches nothing), the event reported, the
+    /// implementation's storage freed.
+    template <class RT>
+    BORG_COLD void end_run(RT& rt, behavior_access<RT> b, run_end how, std::string_view why) {
+        if (b.steps->stop_children != nullptr)
+            b.steps->stop_children(*this, rt,
+                                   how == run_end::finished  ? "its parent finished"
+                                   : how == run_end::stopped ? "its parent stopped"
+                                                             : "its parent tries another implementation");
+        if (how != run_end::finished && b.steps->on_stop != nullptr) b.steps->on_stop(*this, rt);
+        if (how == run_end::finished) status_ = status::finished;
+        if (how == run_end::stopped) status_ = status::stopped;
+        if (how != run_end::stopped || failed_)
+            b.steps->record(b.selector, implementation_,
+                            {how == run_end::finished && !failed_, rt.now() - started_at_});
+        report(rt, how == run_end::finished ? trace_event::finish : trace_event::stop, why);
+        b.steps->reset(*this);
+    }
+
+    /// retry_next: after a failure, the next best implementation not tried
+    /// in this start replaces the failed one. True if one did.
+    template <class RT>
+    BORG_COLD bool retry_run(RT& rt, behavior_access<RT> b) {
+        if (retries_left_ == 0 || tried_all(b.steps->implementation_count)) return false;
+        --retries_left_;
+        end_run(rt, b, run_end::retried, "failed; trying the next implementation");
+        start_attempt(rt, b, "retry after a failure");
+        return status_ == status::running;
+    }
+
+    /// Sets the failed flag with a reason.
+    template <class RT>
+    BORG_COLD void fail(RT& rt, failure_sink reasons, failure_reason::kind_t kind, std::string_view text) {
+        failed_ = true;
+        if (reasons.add({kind, text, rt.now()}))
+            report(rt, kind == failure_reason::exception ? trace_event::exception : trace_event::failure, text);
     }
 
     static constexpr std::uint8_t no_implementation = 0xFF;

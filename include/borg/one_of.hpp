@@ -46,8 +46,11 @@ struct one_of_data {
         (void)((active == K + 1 ? (object<K>()->~type<K>(), true) : false) || ...);
     }
 
+    // No initializers: the default constructors of one_of_data and
+    // one_of_base stay trivial (no code per instantiation); one_of's sets
+    // `active`, and the storage is left alone.
     alignas(Ts...) unsigned char storage[std::max({sizeof(Ts)...})];
-    unsigned char active = 0;
+    unsigned char active;
 };
 
 /// Trivially destructible when all Ts are (then a tree of instances of
@@ -80,7 +83,7 @@ public:
     // User-provided, so that value-initializing a one_of (as an instance's
     // member, inside its parent's implementation state) leaves the storage
     // alone rather than zeroing the whole subtree's bytes at every start.
-    one_of() noexcept {}
+    one_of() noexcept { this->active = 0; }
     one_of(const one_of&) = delete;
     one_of& operator=(const one_of&) = delete;
 
@@ -91,7 +94,10 @@ public:
     template <std::size_t K>
     type<K>& emplace() noexcept(std::is_nothrow_default_constructible_v<type<K>>) {
         this->destroy();
-        auto* made = ::new (static_cast<void*>(this->storage)) type<K>();
+        // type<K>{}: value-initialized, except that an aggregate (such as an
+        // implementation_state) is initialized member by member rather than
+        // first zeroed whole.
+        auto* made = ::new (static_cast<void*>(this->storage)) type<K>{};
         this->active = static_cast<unsigned char>(K + 1);
         return *made;
     }

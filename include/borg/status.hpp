@@ -45,6 +45,28 @@ struct failure_reason {
     return "?";
 }
 
+/// A failure_list<N> as the code shared by all N sees it: its items, its
+/// capacity and its counts. Adding a reason is the same for every N, so
+/// the instances of a graph's behaviors (each with its own N) share it.
+struct failure_sink {
+    failure_reason* items;
+    std::size_t capacity;
+    std::size_t& size;
+    std::size_t& dropped;
+
+    /// Adds `r` unless the same reason is already there; true if added.
+    constexpr bool add(const failure_reason& r) const noexcept {
+        for (std::size_t i = 0; i != size; ++i)
+            if (items[i] == r) return false;
+        if (size == capacity) {
+            ++dropped;
+            return false;
+        }
+        items[size++] = r;
+        return true;
+    }
+};
+
 /// The reasons an instance failed, each once, in the order they happened.
 /// Capacity N holds the timeout, every exception and a few set_failed
 /// reasons; reasons beyond it are counted in dropped().
@@ -52,16 +74,7 @@ template <std::size_t N>
 class failure_list {
 public:
     /// Adds `r` unless the same reason is already there; true if added.
-    constexpr bool add(const failure_reason& r) noexcept {
-        for (std::size_t i = 0; i != size_; ++i)
-            if (items_[i] == r) return false;
-        if (size_ == N) {
-            ++dropped_;
-            return false;
-        }
-        items_[size_++] = r;
-        return true;
-    }
+    constexpr bool add(const failure_reason& r) noexcept { return sink().add(r); }
     constexpr void clear() noexcept { size_ = dropped_ = 0; }
     /// Distinct reasons that did not fit.
     [[nodiscard]] constexpr std::size_t dropped() const noexcept { return dropped_; }
@@ -75,6 +88,8 @@ public:
             if (items_[i].kind == k) return true;
         return false;
     }
+    /// This list for the code shared by all capacities.
+    [[nodiscard]] constexpr failure_sink sink() noexcept { return {items_.data(), N, size_, dropped_}; }
 
 private:
     std::array<failure_reason, N> items_{};
