@@ -250,15 +250,17 @@ protected:
 
     static constexpr std::uint8_t no_implementation = 0xFF;
 
+    // What every tick reads first, in the first 16 bytes: a tick then
+    // mostly touches one cache line of each instance.
     borg::status status_ = status::idle;
     bool failed_ = false;
     bool stop_on_exception_ = false;
     std::uint8_t implementation_ = no_implementation;
     unsigned retries_left_ = 0;
+    seconds deadline_ = std::numeric_limits<double>::quiet_NaN();  // NaN: no timeout to come
     std::uint32_t id_ = 0;
     std::uint64_t tried_ = 0;  // implementations tried in this start (bit i)
     seconds started_at_ = 0;
-    seconds deadline_ = std::numeric_limits<double>::quiet_NaN();  // NaN: no timeout to come
     const behavior_facts* facts_;
     std::string_view name_;
 };
