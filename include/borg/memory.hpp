@@ -210,8 +210,7 @@ public:
         static_assert(expr::boolean_condition<E>, "borg memory: holds() needs a bool condition");
         static_assert(!expr::reads_child_status_v<E>,
                       "borg memory: a child's status is evaluated by the executive, not by the memory");
-        const auto v = condition.eval(*this);
-        return v.known && v.value;
+        return expr::truth(condition, *this);
     }
 
     // ------------------------------------------------------------ time

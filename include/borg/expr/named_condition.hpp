@@ -26,8 +26,7 @@ struct named_condition {
     /// True when the condition holds in env (an unknown value counts as false).
     template <class Env>
     BORG_INLINE constexpr bool holds(const Env& env) const noexcept {
-        const auto v = expression.eval(env);
-        return v.known && v.value;
+        return expr::truth(expression, env);
     }
 };
 

@@ -12,6 +12,7 @@
 #include <concepts>
 #include <type_traits>
 
+#include "borg/attributes.hpp"
 #include "borg/expr/value.hpp"
 #include "borg/type_list.hpp"
 
@@ -54,5 +55,19 @@ concept boolean_condition = condition_node<E> && std::same_as<value_type_of_t<E>
 
 template <class T>
 concept number_type = std::same_as<T, std::int64_t> || std::same_as<T, double>;
+
+/// Whether the bool condition e holds in env: true only when its value is
+/// known and true. A node may answer this itself (`e.truth(env)`) with
+/// plain bools, as `and`, `or`, `not` and m.isnow do, so that a chain of
+/// them compiles to a chain of tests rather than values and flags.
+template <class E, class Env>
+BORG_INLINE constexpr bool truth(const E& e, const Env& env) noexcept {
+    if constexpr (requires { e.truth(env); }) {
+        return e.truth(env);
+    } else {
+        const auto v = e.eval(env);
+        return v.known && v.value;
+    }
+}
 
 }  // namespace borg::expr

@@ -187,6 +187,14 @@ struct binary {
     L lhs;
     R rhs;
 
+    /// `and` / `or` as plain bools (an unknown side counts as false, as in eval).
+    template <class Env>
+        requires is_logical_v<Op>
+    BORG_INLINE constexpr bool truth(const Env& env) const noexcept {
+        if constexpr (std::is_same_v<Op, op_and>) return expr::truth(lhs, env) && expr::truth(rhs, env);
+        else return expr::truth(lhs, env) || expr::truth(rhs, env);
+    }
+
     template <class Env>
     BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {
         if constexpr (is_logical_v<Op>) {
@@ -230,6 +238,13 @@ struct unary {
     static constexpr bool has_memory_query = has_memory_query_v<E>;
 
     E operand;
+
+    /// `not e` as a plain bool: true when e does not hold (unknown included, as in eval).
+    template <class Env>
+        requires std::is_same_v<Op, op_not>
+    BORG_INLINE constexpr bool truth(const Env& env) const noexcept {
+        return !expr::truth(operand, env);
+    }
 
     template <class Env>
     BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {

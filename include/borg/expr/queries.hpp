@@ -55,11 +55,11 @@ struct fresh_keys_view {
 };
 
 template <class E, class Env>
-BORG_INLINE constexpr auto eval_on_fresh_keys(const E& e, const Env& env) noexcept {
+BORG_INLINE constexpr bool holds_on_fresh_keys(const E& e, const Env& env) noexcept {
     if constexpr (requires { env.template read_fresh<type_at_t<keys_read_t<E>, 0>>(); })
-        return e.eval(fresh_keys_view<Env>{env});
+        return truth(e, fresh_keys_view<Env>{env});
     else
-        return e.eval(env);
+        return truth(e, env);
 }
 }  // namespace detail
 
@@ -75,10 +75,13 @@ struct isnow_query {
     E inner;
 
     template <class Env>
+    BORG_INLINE constexpr bool truth(const Env& env) const noexcept {
+        if (!detail::all_fresh<keys_read>::in(env)) [[unlikely]] return false;
+        return detail::holds_on_fresh_keys(inner, env);
+    }
+    template <class Env>
     BORG_INLINE constexpr maybe<bool> eval(const Env& env) const noexcept {
-        if (!detail::all_fresh<keys_read>::in(env)) [[unlikely]] return known(false);
-        const auto v = detail::eval_on_fresh_keys(inner, env);
-        return known(v.known && v.value);
+        return known(truth(env));
     }
 };
 
@@ -96,8 +99,7 @@ struct wasever_query {
     /// The latch's new value right after a write: e on the latest values.
     template <class Env>
     constexpr bool holds_now(const Env& env) const noexcept {
-        const auto v = inner.eval(env);
-        return v.known && v.value;
+        return truth(inner, env);
     }
 
     template <class Env>
