@@ -178,11 +178,12 @@ constexpr auto eval(const E& e, const environment& env) noexcept {
     return e.eval(env);
 }
 
-/// True when a (bool) condition holds: known and true.
+/// True when a (bool) condition holds: known and true. This is the
+/// library's test (borg::expr::truth, what the executive and the memory
+/// use); test_unknown.cpp checks that it agrees with eval.
 template <class E>
 constexpr bool holds(const E& e, const environment& env) noexcept {
-    const auto v = e.eval(env);
-    return v.known && v.value;
+    return borg::expr::truth(e, env);
 }
 
 /// The value type of a condition.

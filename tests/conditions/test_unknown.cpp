@@ -154,3 +154,39 @@ TEST_CASE("division by zero is unknown") {
     CHECK(eval(mem::joints / mem::count, env).value == 0);
     CHECK(eval(mem::battery / 2, env).value == 0.0);
 }
+
+TEST_CASE("truth (whether a condition holds, as plain bools) agrees with eval, unknowns and staleness included") {
+    // Each of two bool keys never written, false or true, fresh or stale.
+    struct key_state {
+        bool written, value, fresh;
+    };
+    const key_state states[] = {{false, false, false}, {true, false, true}, {true, true, true},
+                                {true, false, false},  {true, true, false}};
+    int checked = 0;
+    for (const key_state a : states) {
+        for (const key_state b : states) {
+            environment env;
+            if (a.written) env.write<keys::holding>(a.value);
+            if (!a.fresh) env.make_stale<keys::holding>();
+            if (b.written) env.write<keys::visible>(b.value);
+            if (!b.fresh) env.make_stale<keys::visible>();
+            const auto agrees = [&](const auto& c) {
+                const auto v = c.eval(env);
+                ++checked;
+                return borg::expr::truth(c, env) == (v.known && v.value);
+            };
+            INFO("holding " << a.written << a.value << a.fresh << ", visible " << b.written << b.value << b.fresh);
+            CHECK(agrees(mem::holding && mem::visible));
+            CHECK(agrees(mem::holding || mem::visible));
+            CHECK(agrees(!mem::holding));
+            CHECK(agrees(!(mem::holding && mem::visible)));
+            CHECK(agrees(!(mem::holding == true) || mem::visible == false));
+            CHECK(agrees(isnow(mem::holding && mem::visible)));
+            CHECK(agrees(isnow(mem::holding) || mem::visible));
+            CHECK(agrees(!isnow(mem::holding || mem::visible)));
+            CHECK(agrees(isnow(!mem::holding && mem::visible)));
+            CHECK(agrees(isnow(mem::holding != mem::visible) && !isnow(mem::visible)));
+        }
+    }
+    CHECK(checked == 250);
+}
