@@ -138,6 +138,20 @@ struct instance_environment {
             return {};
         }
     }
+    /// One question of child(): whether the child is finished, failed or
+    /// running, read from its status alone (what a condition's child status asks).
+    template <fixed_string Name, expr::child_query Query>
+    [[nodiscard]] BORG_INLINE constexpr bool child_is() const noexcept {
+        static_assert(implementation_has_child<B, I, Name>::value);
+        if constexpr (child_index<I, Name>() != no_such_child) {
+            const instance_core& c = child_at<child_index<I, Name>()>(state.children);
+            if constexpr (Query == expr::child_query::finished) return c.state() == status::finished;
+            else if constexpr (Query == expr::child_query::failed) return c.failed();
+            else return c.state() == status::running;
+        } else {
+            return false;
+        }
+    }
 };
 
 template <class Behavior>

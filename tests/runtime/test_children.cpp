@@ -63,6 +63,33 @@ TEST_CASE("a started child is ticked in the same tick, depth first (children dec
     CHECK(rtt::events == strings{"update deep_leaf", "update deep_mid", "update deep_other", "update deep_parent"});
 }
 
+TEST_CASE("a condition's child status reads the same flag as the child's state (child_is and child())") {
+    rtt::reset();
+    rtt::logged_executive<rt::deep_parent> exec;
+    exec.start();
+    exec.tick(0.0);
+    using I = rt::deep_parent_1_declaration;
+    using Q = borg::expr::child_query;
+    auto& root = const_cast<borg::behavior_instance<rt::deep_parent>&>(exec.root());
+    const auto agree = [&] {
+        const borg::implementation_state<I>* st = root.state_of<I>();
+        REQUIRE(st != nullptr);
+        const borg::instance_environment<typename decltype(exec)::memory_type, rt::deep_parent, I> env{
+            exec.memory(), root.params(), *st};
+        const borg::child_state mid = env.child<"mid">();
+        CHECK(env.child_is<"mid", Q::finished>() == mid.finished);
+        CHECK(env.child_is<"mid", Q::failed>() == mid.failed);
+        CHECK(env.child_is<"mid", Q::running>() == mid.running);
+        return mid;
+    };
+    CHECK(agree().running);
+    rtt::ctl.stop_child = "mid";
+    exec.tick(0.1);
+    const borg::child_state stopped = agree();
+    CHECK_FALSE(stopped.running);
+    CHECK_FALSE(stopped.finished);
+}
+
 TEST_CASE("a finished child does not start again by itself") {
     rtt::reset();
     rtt::logged_executive<rt::once_parent> exec;

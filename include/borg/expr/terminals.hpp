@@ -98,6 +98,14 @@ struct child_status {
     static constexpr bool reads_child_status = true;
     static constexpr bool has_memory_query = false;
 
+    /// The one flag asked, from an environment that answers it alone (the
+    /// executive's does), else from child().
+    template <class Env>
+    BORG_INLINE constexpr bool truth(const Env& env) const noexcept {
+        if constexpr (requires { env.template child_is<Name, Query>(); }) return env.template child_is<Name, Query>();
+        else return eval(env).value;
+    }
+
     template <class Env>
     BORG_INLINE constexpr maybe<bool> eval(const Env& env) const noexcept {
         const child_state s = env.template child<Name>();
