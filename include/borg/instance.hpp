@@ -276,26 +276,19 @@ private:
     }
     static void reset_state(instance_core& core) noexcept { self(core).state_.reset(); }
 
-    template <class RT>
-    static void call_on_start(instance_core& core, RT& rt) {
+    /// The running implementation's on_start(ctx) (OnStart) or on_stop(ctx), if it has one.
+    template <class RT, bool OnStart>
+    static void call_hook(instance_core& core, RT& rt) {
         behavior_instance& i = self(core);
         i.with_implementation([&](auto& st) {
             using I = typename std::remove_reference_t<decltype(st)>::declaration;
-            if constexpr (may_have_on_start_v<typename I::type>) {
+            if constexpr (OnStart ? may_have_on_start_v<typename I::type> : may_have_on_stop_v<typename I::type>) {
                 implementation_context<Behavior, I, RT> ctx{i, st, rt};
-                if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
-            }
-        });
-    }
-
-    template <class RT>
-    static void call_on_stop(instance_core& core, RT& rt) {
-        behavior_instance& i = self(core);
-        i.with_implementation([&](auto& st) {
-            using I = typename std::remove_reference_t<decltype(st)>::declaration;
-            if constexpr (may_have_on_stop_v<typename I::type>) {
-                implementation_context<Behavior, I, RT> ctx{i, st, rt};
-                if constexpr (requires { st.implementation.on_stop(ctx); }) st.implementation.on_stop(ctx);
+                if constexpr (OnStart) {
+                    if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
+                } else {
+                    if constexpr (requires { st.implementation.on_stop(ctx); }) st.implementation.on_stop(ctx);
+                }
             }
         });
     }
@@ -434,15 +427,12 @@ private:
     };
 
     // A step that no implementation of B needs is null, and not instantiated.
-    template <class RT>
-    static constexpr auto on_start_step() noexcept {
-        if constexpr (any_implementation_may_have_on_start) return &call_on_start<RT>;
-        else return static_cast<void (*)(instance_core&, RT&)>(nullptr);
-    }
-    template <class RT>
-    static constexpr auto on_stop_step() noexcept {
-        if constexpr (any_implementation_may_have_on_stop) return &call_on_stop<RT>;
-        else return static_cast<void (*)(instance_core&, RT&)>(nullptr);
+    template <class RT, bool OnStart>
+    static constexpr auto hook_step() noexcept {
+        if constexpr (OnStart ? any_implementation_may_have_on_start : any_implementation_may_have_on_stop)
+            return &call_hook<RT, OnStart>;
+        else
+            return static_cast<void (*)(instance_core&, RT&)>(nullptr);
     }
     template <class RT>
     static constexpr auto stop_children_step() noexcept {
@@ -457,8 +447,8 @@ private:
         Behavior::retry_next,
         Behavior::timeout,
         &emplace_chosen<RT>,
-        on_start_step<RT>(),
-        on_stop_step<RT>(),
+        hook_step<RT, true>(),
+        hook_step<RT, false>(),
         stop_children_step<RT>(),
         &reset_state,
         &detail::erased_selector<selector_type<RT>>::choose,
