@@ -154,8 +154,28 @@ struct instance_environment {
     }
 };
 
+/// The K-th child declaration of implementation I, as a constant: read in
+/// the tick without a call (hana::at_c is evaluated once, at compile time).
+template <class I, std::size_t K>
+inline constexpr const auto& child_declaration_v = boost::hana::at_c<K>(children_of<I>());
+
+/// The slot of the K-th child in implementation_state<I>::children. The tick
+/// reaches a child by a cast to its slot, a type, rather than through
+/// child_at, a function that would be compiled once per child.
+template <class I, std::size_t K>
+using child_slot_t = child_slot<K, behavior_instance<type_at_t<child_behaviors_t<I>, K>>>;
+
+/// The K-th exception of behavior B, as a constant.
+template <class B, std::size_t K>
+inline constexpr const auto& exception_v = boost::hana::at_c<K>(B::exceptions);
+
 template <class Behavior>
 class behavior_instance : public instance_core {
+    // A parent starts, stops and names its children through the rare paths
+    // of instance_core directly, with the child's steps.
+    template <class>
+    friend class behavior_instance;
+
 public:
     using behavior = Behavior;
     using params_type = typename Behavior::params_type;
@@ -228,10 +248,15 @@ public:
     template <class RT>
     void tick(RT& rt) {
         if (status_ != status::running) return;
-        if constexpr (implementation_count == 1)
-            tick_running(rt, state_.template get<0>());  // running: the one implementation is alive
+        if constexpr (implementation_count == 1)  // running: the one implementation is alive
+            tick_running(rt, state_.template get<0>(), std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{},
+                         std::make_index_sequence<exception_count>{});
         else
-            with_implementation([&](auto& st) { tick_running(rt, st); });
+            with_implementation([&](auto& st) {
+                using I = typename std::remove_reference_t<decltype(st)>::declaration;
+                tick_running(rt, st, std::make_index_sequence<child_count_v<I>>{},
+                             std::make_index_sequence<exception_count>{});
+            });
     }
 
     /// Calls f(instance, depth) for this instance and those below it.
@@ -252,34 +277,30 @@ public:
 private:
     /// B's steps for the shared rare paths, and where B's selector is.
     template <class RT>
-    behavior_access<RT> access(RT& rt) noexcept {
+    static behavior_access<RT> access(RT& rt) noexcept {
         return {&steps<RT>, &rt.template selector<Behavior>()};
-    }
-
-    /// The postcondition held (out of the tick's line).
-    template <class RT>
-    BORG_COLD void finish(RT& rt) {
-        end_run(rt, access(rt), run_end::finished, {});
     }
 
     template <class RT>
     using selector_type = std::remove_reference_t<decltype(std::declval<RT&>().template selector<Behavior>())>;
 
-    static behavior_instance& self(instance_core& core) noexcept { return static_cast<behavior_instance&>(core); }
-
     /// The steps (each compiled once per behavior, called through `steps`).
     template <class RT>
     static void emplace_chosen(instance_core& core, RT& rt) {
-        behavior_instance& i = self(core);
+        auto& i = static_cast<behavior_instance&>(core);
         i.reasons_.clear();
-        i.emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
+        if constexpr (implementation_count == 1)
+            init_children(rt, i.state_.template emplace<0>(),
+                          std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{});
+        else
+            i.emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
     }
-    static void reset_state(instance_core& core) noexcept { self(core).state_.reset(); }
+    static void reset_state(instance_core& core) noexcept { static_cast<behavior_instance&>(core).state_.reset(); }
 
     /// The running implementation's on_start(ctx) (OnStart) or on_stop(ctx), if it has one.
     template <class RT, bool OnStart>
     static void call_hook(instance_core& core, RT& rt) {
-        behavior_instance& i = self(core);
+        auto& i = static_cast<behavior_instance&>(core);
         i.with_implementation([&](auto& st) {
             using I = typename std::remove_reference_t<decltype(st)>::declaration;
             if constexpr (OnStart ? may_have_on_start_v<typename I::type> : may_have_on_stop_v<typename I::type>) {
@@ -298,24 +319,33 @@ private:
     static constexpr bool any_implementation_may_have_on_start = detail::any_may_have_on_start<implementations>::value;
     static constexpr bool any_implementation_may_have_on_stop = detail::any_may_have_on_stop<implementations>::value;
 
-    template <class RT, class I>
-    void tick_running(RT& rt, implementation_state<I>& st) {
+    // One function per behavior and implementation: the steps of the tick
+    // over the children (C) and the exceptions (E) as folds, not helper
+    // templates (each would be compiled once more per behavior), nor generic
+    // lambdas or hana::unpack (g++ compiles a lambda in a member template of
+    // a class template much more slowly).
+    template <class RT, class I, std::size_t... C, std::size_t... E>
+    void tick_running(RT& rt, implementation_state<I>& st, std::index_sequence<C...>, std::index_sequence<E...>) {
         using memory_type = std::remove_cvref_t<decltype(rt.memory())>;
         const instance_environment<memory_type, Behavior, I> env{rt.memory(), params_, st};
 
         // 1. postcondition
         if (env.holds(Behavior::postcondition)) {
-            finish(rt);
+            end_run(rt, access(rt), run_end::finished, {});
             return;
         }
         // 2. timeout
         if constexpr (Behavior::timeout != no_timeout) {
             if (times_out(rt.now())) set_failed(rt, failure_reason::timeout, "timeout");
         }
-        // 3. exceptions
-        const bool exception = exceptions_hold(rt, env, std::make_index_sequence<exception_count>{});
+        // 3. exceptions: each that holds sets the failed flag with its text
+        bool exception = false;
+        ((env.holds(exception_v<Behavior, E>)
+              ? (exception = true, set_failed(rt, failure_reason::exception, exception_v<Behavior, E>.text))
+              : void()),
+         ...);
         if (exception && stop_on_exception_) {
-            stop(rt, "exception");
+            stop_run(rt, access(rt), "exception");
             return;
         }
         if constexpr (may_retry) {
@@ -323,7 +353,12 @@ private:
         }
         // 4. children, in declared order: an idle one starts when its
         //    precondition holds; each started one is ticked
-        tick_children(rt, st, env, std::make_index_sequence<child_count_v<I>>{});
+        ((static_cast<child_slot_t<I, C>&>(st.children).instance.state() != status::idle ||
+                  (env.holds(child_declaration_v<I, C>.precondition) &&
+                   (start_child(rt, static_cast<child_slot_t<I, C>&>(st.children).instance), true))
+              ? static_cast<child_slot_t<I, C>&>(st.children).instance.tick(rt)
+              : void()),
+         ...);
         // 5. update
         if constexpr (may_have_update_v<typename I::type>) {
             implementation_context<Behavior, I, RT> ctx{*this, st, rt};
@@ -331,37 +366,28 @@ private:
         }
     }
 
-    // Member templates over index sequences, not generic lambdas or
-    // hana::unpack: g++ compiles a lambda in a member template of a class
-    // template much more slowly, and these exist once per behavior.
-
-    /// Sets the failed flag for each exception that holds; true if one did.
-    template <class RT, class Env, std::size_t... K>
-    bool exceptions_hold([[maybe_unused]] RT& rt, [[maybe_unused]] const Env& env, std::index_sequence<K...>) {
-        bool any = false;
-        ((env.holds(boost::hana::at_c<K>(Behavior::exceptions))
-              ? (any = true, set_failed(rt, failure_reason::exception, boost::hana::at_c<K>(Behavior::exceptions).text))
-              : void()),
-         ...);
-        return any;
-    }
-
-    /// An idle child starts when its precondition holds; each started one is ticked.
-    template <class RT, class I, class Env, std::size_t... K>
-    void tick_children([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
-                       [[maybe_unused]] const Env& env, std::index_sequence<K...>) {
-        ((child_at<K>(st.children).state() != status::idle ||
-                  (env.holds(boost::hana::at_c<K>(children_of<I>()).precondition) &&
-                   (child_at<K>(st.children).start(rt), true))
-              ? child_at<K>(st.children).tick(rt)
-              : void()),
-         ...);
+    /// Starts a child through the shared rare path, with the child's steps.
+    template <class RT, class Child>
+    BORG_INLINE static void start_child(RT& rt, Child& child) {
+        child.start_run(rt, Child::access(rt));
     }
 
     /// Stops the running implementation's children, if one runs.
     template <class RT>
     static void stop_children(instance_core& core, RT& rt, std::string_view why) {
-        self(core).stop_children_in(rt, why, std::make_index_sequence<implementation_count>{});
+        auto& i = static_cast<behavior_instance&>(core);
+        if constexpr (implementation_count == 1) {
+            if (i.state_.index() != 0)
+                stop_children_of(rt, i.state_.template get<0>(), why,
+                                 std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{});
+        } else {
+            i.stop_children_in(rt, why, std::make_index_sequence<implementation_count>{});
+        }
+    }
+    /// Stopped by the parent, through the shared rare path.
+    template <class RT>
+    BORG_INLINE void stop_child(RT& rt, std::string_view why) {
+        stop_run(rt, access(rt), why);
     }
     template <class RT, std::size_t... K>
     void stop_children_in(RT& rt, std::string_view why, std::index_sequence<K...>) {
@@ -374,7 +400,7 @@ private:
     template <class RT, class I, std::size_t... K>
     static void stop_children_of([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
                                  [[maybe_unused]] std::string_view why, std::index_sequence<K...>) {
-        (child_at<K>(st.children).stop(rt, why), ...);
+        (static_cast<child_slot_t<I, K>&>(st.children).instance.stop_child(rt, why), ...);
     }
 
     /// The chosen implementation's state, its children initialized from their declarations.
@@ -390,9 +416,9 @@ private:
     template <class RT, class I, std::size_t... C>
     static void init_children([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
                               std::index_sequence<C...>) {
-        (child_at<C>(st.children)
-             .init(boost::hana::at_c<C>(children_of<I>()).name, boost::hana::at_c<C>(children_of<I>()).params,
-                   boost::hana::at_c<C>(children_of<I>()).stop_on_exception, rt.next_id()),
+        (static_cast<child_slot_t<I, C>&>(st.children)
+             .instance.init(child_declaration_v<I, C>.name, child_declaration_v<I, C>.params,
+                            child_declaration_v<I, C>.stop_on_exception, rt.next_id()),
          ...);
     }
 

@@ -29,21 +29,18 @@ struct one_of_data {
     template <std::size_t K>
     using type = type_at_t<type_list<Ts...>, K>;
 
-    template <std::size_t K>
-    type<K>* object() noexcept {
-        return std::launder(reinterpret_cast<type<K>*>(storage));
-    }
-    template <std::size_t K>
-    const type<K>* object() const noexcept {
-        return std::launder(reinterpret_cast<const type<K>*>(storage));
-    }
-    void destroy() noexcept {
-        if (active != 0) destroy(std::index_sequence_for<Ts...>{});
+    /// Destroys the object alive, if any (nothing to run when every type is
+    /// trivially destructible: the index alone says the storage is free).
+    void reset() noexcept {
+        if constexpr (!(std::is_trivially_destructible_v<Ts> && ...)) {
+            if (active != 0) destroy(std::index_sequence_for<Ts...>{});
+        }
         active = 0;
     }
     template <std::size_t... K>
     void destroy(std::index_sequence<K...>) noexcept {
-        (void)((active == K + 1 ? (object<K>()->~type<K>(), true) : false) || ...);
+        (void)((active == K + 1 ? (__builtin_launder(reinterpret_cast<type<K>*>(storage))->~type<K>(), true) : false) ||
+               ...);
     }
 
     // No initializers: the default constructors of one_of_data and
@@ -64,7 +61,7 @@ struct one_of_base<false, Ts...> : one_of_data<Ts...> {
     one_of_base() noexcept = default;
     one_of_base(const one_of_base&) = delete;
     one_of_base& operator=(const one_of_base&) = delete;
-    ~one_of_base() { this->destroy(); }
+    ~one_of_base() { this->reset(); }
 };
 }  // namespace detail
 
@@ -93,7 +90,7 @@ public:
     /// Destroys the object alive, if any, and value-initializes a K-th type.
     template <std::size_t K>
     type<K>& emplace() noexcept(std::is_nothrow_default_constructible_v<type<K>>) {
-        this->destroy();
+        this->reset();
         // type<K>{}: value-initialized, except that an aggregate (such as an
         // implementation_state) is initialized member by member rather than
         // first zeroed whole.
@@ -103,22 +100,26 @@ public:
     }
 
     /// Destroys the object alive, if any.
-    void reset() noexcept { this->destroy(); }
+    using detail::one_of_data<Ts...>::reset;
+
+    // The accesses below use __builtin_launder (what std::launder is on g++
+    // and clang) rather than std::launder: one function template fewer
+    // instantiated per implementation state, of which a graph has thousands.
 
     /// The K-th type's object, which must be the one alive (index() == K + 1).
     template <std::size_t K>
     [[nodiscard]] type<K>& get() noexcept {
-        return *this->template object<K>();
+        return *__builtin_launder(reinterpret_cast<type<K>*>(this->storage));
     }
 
     /// The K-th type's object if it is the one alive, else nullptr.
     template <std::size_t K>
     [[nodiscard]] type<K>* get_if() noexcept {
-        return this->active == K + 1 ? this->template object<K>() : nullptr;
+        return this->active == K + 1 ? __builtin_launder(reinterpret_cast<type<K>*>(this->storage)) : nullptr;
     }
     template <std::size_t K>
     [[nodiscard]] const type<K>* get_if() const noexcept {
-        return this->active == K + 1 ? this->template object<K>() : nullptr;
+        return this->active == K + 1 ? __builtin_launder(reinterpret_cast<const type<K>*>(this->storage)) : nullptr;
     }
 };
 
