@@ -35,7 +35,6 @@
 #include "borg/expr/reads_parameter.hpp"
 #include "borg/memory_schema.hpp"
 #include "borg/time.hpp"
-#include "borg/time_bound.hpp"
 #include "borg/type_list.hpp"
 
 namespace borg {
@@ -100,13 +99,12 @@ struct is_wasever_query<expr::wasever_query<E>> : std::true_type {};
 template <class Key>
 struct key_slot {
     typename Key::type value{};
-    seconds written_at = never;
-    seconds fresh_until = std::numeric_limits<double>::quiet_NaN();  // last_within(written_at, freshness)
+    seconds written_at = never;  // never: now - never is +inf, so a key never written is never fresh
     bool written = false;
 };
 
 /// Whether every key of Keys has a positive, finite freshness (what borg-gen
-/// accepts; detail::last_within needs it).
+/// accepts).
 template <class Keys>
 struct freshness_is_valid;
 template <class... Keys>
@@ -161,7 +159,6 @@ public:
             slot.value = v;
         }
         slot.written_at = at;
-        slot.fresh_until = detail::last_within(at, Key::freshness);
         slot.written = true;
         update_latches<Key>();
         return write_status::ok;
@@ -276,10 +273,13 @@ public:
         return expr::known(static_cast<V>(std::get<detail::key_slot<Key>>(slots_).value));
     }
 
-    /// now - stamp <= Key::freshness, as one comparison (see borg/time_bound.hpp).
+    /// now - stamp <= Key::freshness: computed at the read, as written, so
+    /// that a write is a store of the value and its stamp (a robot writes
+    /// sensor values about as often as it ticks). False for a key never
+    /// written (its stamp is borg::never) and for a NaN stamp.
     template <class Key>
     [[nodiscard]] BORG_INLINE constexpr bool fresh() const noexcept {
-        return now_ <= std::get<detail::key_slot<Key>>(slots_).fresh_until;
+        return now_ - std::get<detail::key_slot<Key>>(slots_).written_at <= Key::freshness;
     }
 
     template <class Q>

@@ -125,11 +125,12 @@ TEST_CASE("writing a NaN into a float key is refused: the old value stays") {
     CHECK(exec.status() == borg::status::finished);  // 2.0 > 1.0: a NaN would have made it false
 }
 
-// The memory keeps, for each key, the last moment its value is fresh
-// (computed at the write), so that m.isnow tests a key with one comparison.
-// That must be the documented test, now - stamp <= freshness in double
-// arithmetic, for every now: checked around the boundary and at the edges.
-TEST_CASE("freshness: now <= last_within(stamp, f) exactly when now - stamp <= f") {
+// A run's deadline is the last moment within its timeout, computed at the
+// start (borg/time_bound.hpp), so that the tick tests it with one
+// comparison. That must be the documented test, now - start <= timeout in
+// double arithmetic, for every now: checked around the boundary and at the
+// edges.
+TEST_CASE("time bound: now <= last_within(stamp, f) exactly when now - stamp <= f") {
     const double inf = std::numeric_limits<double>::infinity();
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double stamps[] = {0.0, -0.0, 0.1, 0.3, 1.0 / 3.0, 1e-300, -1e-300, 4.9e-324, 1e6 + 0.1, -7.25,

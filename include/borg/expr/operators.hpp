@@ -187,12 +187,21 @@ struct binary {
     L lhs;
     R rhs;
 
-    /// `and` / `or` as plain bools (an unknown side counts as false, as in eval).
+    /// `and` / `or` and the comparisons as plain bools (an unknown side
+    /// counts as false, as in eval): no maybe<bool> is built for the result,
+    /// which g++ would pass through the stack.
     template <class Env>
-        requires is_logical_v<Op>
+        requires(!is_arithmetic_v<Op>)
     BORG_INLINE constexpr bool truth(const Env& env) const noexcept {
-        if constexpr (std::is_same_v<Op, op_and>) return expr::truth(lhs, env) && expr::truth(rhs, env);
-        else return expr::truth(lhs, env) || expr::truth(rhs, env);
+        if constexpr (std::is_same_v<Op, op_and>) {
+            return expr::truth(lhs, env) && expr::truth(rhs, env);
+        } else if constexpr (std::is_same_v<Op, op_or>) {
+            return expr::truth(lhs, env) || expr::truth(rhs, env);
+        } else {
+            const auto a = lhs.eval(env);
+            const auto b = rhs.eval(env);
+            return a.known && b.known && detail::compare<Op>(a.value, b.value);
+        }
     }
 
     template <class Env>
