@@ -95,21 +95,20 @@ public:
             return;
         }
         if (!ticked_) {
-            now_ = now;
+            memory_.set_now(now);
             ticked_ = true;
             if (started_before_first_tick_) {
-                root_.restart_clock(now_);
+                root_.restart_clock(now);
                 started_before_first_tick_ = false;
             }
-        } else if (!(now >= now_)) {
+        } else if (!(now >= memory_.now())) {
             ++time_regressions_;
             report_executive(trace_event::time_regression, "tick(now) earlier than the last tick, or NaN: no time passes");
         } else {
-            now_ = now;
+            memory_.set_now(now);
         }
-        memory_.set_now(now_);
         ++ticks_;
-        root_.tick(*this);
+        if (root_.state() == status::running) root_.tick(*this);
     }
 
     /// Stops the root behavior and everything below it.
@@ -161,7 +160,10 @@ public:
     [[nodiscard]] constexpr const memory_type& memory() const noexcept { return memory_; }
     [[nodiscard]] constexpr Body& body() noexcept { return *body_; }
     [[nodiscard]] constexpr Observer& observer() noexcept { return observer_; }
-    [[nodiscard]] constexpr seconds now() const noexcept { return now_; }
+    /// The time of the last tick. It is kept in one place, the memory's
+    /// clock (memory().now(), what m.isnow compares stamps with), so that
+    /// the tick reads one `now` for timeouts and freshness alike.
+    [[nodiscard]] constexpr seconds now() const noexcept { return memory_.now(); }
 
     /// The selector of behavior B (shared by all its instances).
     template <class B>
@@ -201,14 +203,14 @@ public:
     /// Tells the observer what happened to `instance`.
     constexpr void report(trace_event::kind_t kind, const instance_core& instance, std::string_view detail) noexcept {
         if constexpr (trace_observer<Observer>) {
-            observer_.on_event({kind, now_, instance.id(), instance.name(), instance.behavior_name(),
+            observer_.on_event({kind, memory_.now(), instance.id(), instance.name(), instance.behavior_name(),
                                 instance.implementation_name(), detail});
         }
     }
 
 private:
     constexpr void report_executive(trace_event::kind_t kind, std::string_view detail) noexcept {
-        if constexpr (trace_observer<Observer>) observer_.on_event({kind, now_, 0, "executive", Root::name, {}, detail});
+        if constexpr (trace_observer<Observer>) observer_.on_event({kind, memory_.now(), 0, "executive", Root::name, {}, detail});
     }
 
     template <class B>
@@ -241,7 +243,6 @@ private:
     memory_type memory_{};
     selector_slots<behaviors> selectors_;
     behavior_instance<Root> root_{};
-    seconds now_ = 0;
     bool ticked_ = false;
     bool started_before_first_tick_ = false;
     std::uint32_t next_id_ = 1;

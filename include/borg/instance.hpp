@@ -244,10 +244,10 @@ public:
         fail(rt, reasons_.sink(), kind, text);
     }
 
-    /// One tick of a running instance (see the top of this file).
+    /// One tick of this instance, which must be running (state() ==
+    /// status::running; the caller tests it, see the top of this file).
     template <class RT>
     void tick(RT& rt) {
-        if (status_ != status::running) return;
         if constexpr (implementation_count == 1)  // running: the one implementation is alive
             tick_running(rt, state_.template get<0>(), std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{},
                          std::make_index_sequence<exception_count>{});
@@ -351,11 +351,13 @@ private:
         if constexpr (may_retry) {
             if (failed_ && retries_left_ != 0 && retry_run(rt, access(rt))) return;  // the check inline: the retry is cold
         }
-        // 4. children, in declared order: an idle one starts when its
-        //    precondition holds; each started one is ticked
-        ((static_cast<child_slot_t<I, C>&>(st.children).instance.state() != status::idle ||
-                  (env.holds(child_declaration_v<I, C>.precondition) &&
-                   (start_child(rt, static_cast<child_slot_t<I, C>&>(st.children).instance), true))
+        // 4. children, in declared order: a running one is ticked; an idle
+        //    one starts when its precondition holds, and is ticked if it runs
+        //    (one call of each child's tick, so that it is inlined here)
+        ((static_cast<child_slot_t<I, C>&>(st.children).instance.state() == status::running ||
+                  (static_cast<child_slot_t<I, C>&>(st.children).instance.state() == status::idle &&
+                   env.holds(child_declaration_v<I, C>.precondition) &&
+                   start_child(rt, static_cast<child_slot_t<I, C>&>(st.children).instance))
               ? static_cast<child_slot_t<I, C>&>(st.children).instance.tick(rt)
               : void()),
          ...);
@@ -366,10 +368,12 @@ private:
         }
     }
 
-    /// Starts a child through the shared rare path, with the child's steps.
+    /// Starts a child through the shared rare path, with the child's steps;
+    /// true if it runs (a selector may refuse to choose).
     template <class RT, class Child>
-    BORG_INLINE static void start_child(RT& rt, Child& child) {
+    BORG_INLINE static bool start_child(RT& rt, Child& child) {
         child.start_run(rt, Child::access(rt));
+        return child.state() == status::running;
     }
 
     /// Stops the running implementation's children, if one runs.

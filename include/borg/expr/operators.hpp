@@ -199,8 +199,10 @@ struct binary {
             return expr::truth(lhs, env) || expr::truth(rhs, env);
         } else {
             const auto a = lhs.eval(env);
+            if (!a.known) return false;
             const auto b = rhs.eval(env);
-            return a.known && b.known && detail::compare<Op>(a.value, b.value);
+            if (!b.known) return false;
+            return detail::compare<Op>(a.value, b.value);
         }
     }
 
