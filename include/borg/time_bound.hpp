@@ -1,9 +1,8 @@
 // borg/time_bound.hpp - "within a span of a time stamp" as one comparison.
 //
-// Freshness (now - stamp <= freshness) and timeouts (now - start > timeout)
-// compare a difference of times with a span. Each stamp is written once
-// and tested at every tick, so borg computes, when the stamp is written,
-// the last moment that is still within the span:
+// A timeout (now - start > timeout) compares a difference of times with a
+// span. The start is set once and tested at every tick, so borg computes,
+// at the start, the last moment that is still within the span:
 //
 //   now <= last_within(stamp, span)   exactly when   now - stamp <= span
 //
