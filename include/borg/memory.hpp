@@ -267,10 +267,10 @@ public:
     /// The value of Key, read inside m.isnow(e) once every key e reads is
     /// fresh: a fresh key was written, so it is known.
     template <class Key>
-    [[nodiscard]] BORG_INLINE constexpr expr::maybe<expr::condition_value_t<typename Key::type>> read_fresh()
+    [[nodiscard]] BORG_INLINE constexpr expr::known_value<expr::condition_value_t<typename Key::type>> read_fresh()
         const noexcept {
         using V = expr::condition_value_t<typename Key::type>;
-        return expr::known(static_cast<V>(std::get<detail::key_slot<Key>>(slots_).value));
+        return {static_cast<V>(std::get<detail::key_slot<Key>>(slots_).value)};
     }
 
     /// now - stamp <= Key::freshness: computed at the read, as written, so

@@ -6,7 +6,8 @@
 //   keys_read                  borg::type_list of the memory keys it reads
 //   reads_child_status         true if a child's status appears in it
 //   has_memory_query           true if m.isnow / m.wasever appears in it
-//   eval(env)                  borg::expr::maybe<value_type>, see evaluate.hpp
+//   eval(env)                  borg::expr::maybe<value_type> (or known_value<value_type>,
+//                              a value that cannot be unknown; see value.hpp)
 #pragma once
 
 #include <concepts>

@@ -23,8 +23,8 @@ struct literal {
     T value;
 
     template <class Env>
-    BORG_INLINE constexpr maybe<T> eval(const Env&) const noexcept {
-        return known(value);
+    BORG_INLINE constexpr known_value<T> eval(const Env&) const noexcept {
+        return {value};
     }
 };
 
@@ -39,8 +39,10 @@ struct memory_key {
     static constexpr bool reads_child_status = false;
     static constexpr bool has_memory_query = false;
 
+    /// maybe<value_type>, or known_value<value_type> where the environment
+    /// knows the key was written (a fresh key inside m.isnow).
     template <class Env>
-    BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {
+    BORG_INLINE constexpr auto eval(const Env& env) const noexcept {
         return env.template read<Key>();
     }
 };

@@ -78,4 +78,16 @@ constexpr maybe<T> known(T v) noexcept {
     return {v, true};
 }
 
+/// A value that cannot be unknown (a literal, or a key read inside
+/// m.isnow once it is fresh): `known` is a constant, so a test of it
+/// costs nothing, and no flag is built next to the value (g++ would pass
+/// such a pair of bools through the stack). It is a maybe<T> where one is
+/// needed.
+template <class T>
+struct known_value {
+    T value;
+    static constexpr bool known = true;
+    constexpr operator maybe<T>() const noexcept { return {value, true}; }
+};
+
 }  // namespace borg::expr
