@@ -93,13 +93,13 @@ struct implementation_state {
     typename detail::instances_of<child_behaviors_t<I>>::type children{};
 };
 
-/// What a condition sees while it is evaluated for an instance of B running
-/// implementation I: the memory, B's parameters, and I's children.
-template <class Memory, class B, class I>
-struct instance_environment {
+namespace detail {
+/// What a condition that reads only memory sees: the memory's keys and
+/// latches. One type per memory type, so that all behaviors with the same
+/// such condition share its code; instance_environment is one, and more.
+template <class Memory>
+struct memory_environment {
     const Memory& memory;
-    const typename B::params_type& parameters;
-    const implementation_state<I>& state;
 
     template <class Key>
     [[nodiscard]] BORG_INLINE constexpr auto read() const noexcept {
@@ -117,17 +117,17 @@ struct instance_environment {
     [[nodiscard]] BORG_INLINE constexpr bool wasever(const Q& q) const noexcept {
         return memory.wasever(q);
     }
-    [[nodiscard]] constexpr const typename B::params_type& params() const noexcept { return parameters; }
+};
+}  // namespace detail
 
-    /// True when `condition` holds. A condition that reads neither a
-    /// parameter nor a child is evaluated on the memory alone, so that all
-    /// behaviors with the same condition share its code.
-    template <class Condition>
-    [[nodiscard]] BORG_INLINE constexpr bool holds(const Condition& condition) const noexcept {
-        using E = typename Condition::expression_type;
-        if constexpr (!expr::reads_parameter_v<E> && !expr::reads_child_status_v<E>) return condition.holds(memory);
-        else return condition.holds(*this);
-    }
+/// What a condition sees while it is evaluated for an instance of B running
+/// implementation I: the memory, B's parameters, and I's children.
+template <class Memory, class B, class I>
+struct instance_environment : detail::memory_environment<Memory> {
+    const typename B::params_type& parameters;
+    const implementation_state<I>& state;
+
+    [[nodiscard]] constexpr const typename B::params_type& params() const noexcept { return parameters; }
 
     template <fixed_string Name>
     [[nodiscard]] constexpr expr::child_state child() const noexcept {
@@ -164,10 +164,25 @@ inline constexpr const auto& child_declaration_v = boost::hana::at_c<K>(children
 /// child_at, a function that would be compiled once per child.
 template <class I, std::size_t K>
 using child_slot_t = child_slot<K, behavior_instance<type_at_t<child_behaviors_t<I>, K>>>;
+/// The instance type of the K-th child of implementation I.
+template <class I, std::size_t K>
+using child_instance_t = behavior_instance<type_at_t<child_behaviors_t<I>, K>>;
 
 /// The K-th exception of behavior B, as a constant.
 template <class B, std::size_t K>
 inline constexpr const auto& exception_v = boost::hana::at_c<K>(B::exceptions);
+
+/// What `condition` is evaluated on, given the environment Env of an
+/// instance: its memory part alone when it reads neither a parameter nor a
+/// child, so that all behaviors with the same condition share its code;
+/// else Env. The tick evaluates `c.holds(static_cast<condition_env_t<Env,
+/// C>>(env))`: a cast to a base, not a function, so that nothing is
+/// compiled per behavior and condition to choose.
+template <class Env, class Condition>
+using condition_env_t = std::conditional_t<
+    !expr::reads_parameter_v<typename Condition::expression_type> &&
+        !expr::reads_child_status_v<typename Condition::expression_type>,
+    const detail::memory_environment<std::remove_cvref_t<decltype(std::declval<const Env&>().memory)>>&, const Env&>;
 
 template <class Behavior>
 class behavior_instance : public instance_core {
@@ -327,10 +342,12 @@ private:
     template <class RT, class I, std::size_t... C, std::size_t... E>
     void tick_running(RT& rt, implementation_state<I>& st, std::index_sequence<C...>, std::index_sequence<E...>) {
         using memory_type = std::remove_cvref_t<decltype(rt.memory())>;
-        const instance_environment<memory_type, Behavior, I> env{rt.memory(), params_, st};
+        using env_type = instance_environment<memory_type, Behavior, I>;
+        const env_type env{{rt.memory()}, params_, st};
 
         // 1. postcondition
-        if (env.holds(Behavior::postcondition)) {
+        if (Behavior::postcondition.holds(
+                static_cast<condition_env_t<env_type, decltype(Behavior::postcondition)>>(env))) {
             end_run(rt, access(rt), run_end::finished, {});
             return;
         }
@@ -340,7 +357,8 @@ private:
         }
         // 3. exceptions: each that holds sets the failed flag with its text
         bool exception = false;
-        ((env.holds(exception_v<Behavior, E>)
+        ((exception_v<Behavior, E>.holds(
+              static_cast<condition_env_t<env_type, std::remove_cvref_t<decltype(exception_v<Behavior, E>)>>>(env))
               ? (exception = true, set_failed(rt, failure_reason::exception, exception_v<Behavior, E>.text))
               : void()),
          ...);
@@ -356,8 +374,13 @@ private:
         //    (one call of each child's tick, so that it is inlined here)
         ((static_cast<child_slot_t<I, C>&>(st.children).instance.state() == status::running ||
                   (static_cast<child_slot_t<I, C>&>(st.children).instance.state() == status::idle &&
-                   env.holds(child_declaration_v<I, C>.precondition) &&
-                   start_child(rt, static_cast<child_slot_t<I, C>&>(st.children).instance))
+                   child_declaration_v<I, C>.precondition.holds(
+                       static_cast<condition_env_t<env_type, decltype(child_declaration_v<I, C>.precondition)>>(env)) &&
+                   // started through the shared rare path with the child's steps;
+                   // ticked if it runs (a selector may refuse to choose)
+                   (static_cast<child_slot_t<I, C>&>(st.children)
+                        .instance.start_run(rt, child_instance_t<I, C>::access(rt)),
+                    static_cast<child_slot_t<I, C>&>(st.children).instance.state() == status::running))
               ? static_cast<child_slot_t<I, C>&>(st.children).instance.tick(rt)
               : void()),
          ...);
@@ -366,14 +389,6 @@ private:
             implementation_context<Behavior, I, RT> ctx{*this, st, rt};
             if constexpr (requires { st.implementation.update(ctx); }) st.implementation.update(ctx);
         }
-    }
-
-    /// Starts a child through the shared rare path, with the child's steps;
-    /// true if it runs (a selector may refuse to choose).
-    template <class RT, class Child>
-    BORG_INLINE static bool start_child(RT& rt, Child& child) {
-        child.start_run(rt, Child::access(rt));
-        return child.state() == status::running;
     }
 
     /// Stops the running implementation's children, if one runs.
@@ -388,11 +403,6 @@ private:
             i.stop_children_in(rt, why, std::make_index_sequence<implementation_count>{});
         }
     }
-    /// Stopped by the parent, through the shared rare path.
-    template <class RT>
-    BORG_INLINE void stop_child(RT& rt, std::string_view why) {
-        stop_run(rt, access(rt), why);
-    }
     template <class RT, std::size_t... K>
     void stop_children_in(RT& rt, std::string_view why, std::index_sequence<K...>) {
         const std::size_t active = state_.index();
@@ -404,7 +414,9 @@ private:
     template <class RT, class I, std::size_t... K>
     static void stop_children_of([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
                                  [[maybe_unused]] std::string_view why, std::index_sequence<K...>) {
-        (static_cast<child_slot_t<I, K>&>(st.children).instance.stop_child(rt, why), ...);
+        // through the shared rare path, with each child's steps
+        (static_cast<child_slot_t<I, K>&>(st.children).instance.stop_run(rt, child_instance_t<I, K>::access(rt), why),
+         ...);
     }
 
     /// The chosen implementation's state, its children initialized from their declarations.
@@ -420,9 +432,11 @@ private:
     template <class RT, class I, std::size_t... C>
     static void init_children([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
                               std::index_sequence<C...>) {
-        (static_cast<child_slot_t<I, C>&>(st.children)
-             .instance.init(child_declaration_v<I, C>.name, child_declaration_v<I, C>.params,
-                            child_declaration_v<I, C>.stop_on_exception, rt.next_id()),
+        // what init() does, written here (no init compiled per child)
+        ((static_cast<child_slot_t<I, C>&>(st.children)
+              .instance.name_it(child_declaration_v<I, C>.name, child_declaration_v<I, C>.stop_on_exception,
+                                rt.next_id()),
+          static_cast<child_slot_t<I, C>&>(st.children).instance.params_ = child_declaration_v<I, C>.params),
          ...);
     }
 

@@ -75,7 +75,7 @@ TEST_CASE("a condition's child status reads the same flag as the child's state (
         const borg::implementation_state<I>* st = root.state_of<I>();
         REQUIRE(st != nullptr);
         const borg::instance_environment<typename decltype(exec)::memory_type, rt::deep_parent, I> env{
-            exec.memory(), root.params(), *st};
+            {exec.memory()}, root.params(), *st};
         const borg::child_state mid = env.child<"mid">();
         CHECK(env.child_is<"mid", Q::finished>() == mid.finished);
         CHECK(env.child_is<"mid", Q::failed>() == mid.failed);
