@@ -159,14 +159,14 @@ struct instance_environment : detail::memory_environment<Memory> {
 template <class I, std::size_t K>
 inline constexpr const auto& child_declaration_v = boost::hana::at_c<K>(children_of<I>());
 
-/// The slot of the K-th child in implementation_state<I>::children. The tick
-/// reaches a child by a cast to its slot, a type, rather than through
-/// child_at, a function that would be compiled once per child.
-template <class I, std::size_t K>
-using child_slot_t = child_slot<K, behavior_instance<type_at_t<child_behaviors_t<I>, K>>>;
-/// The instance type of the K-th child of implementation I.
+/// The instance type of the K-th child of implementation I, and its slot in
+/// implementation_state<I>::children. The tick reaches a child by a cast to
+/// its slot, a type, rather than through child_at, a function that would be
+/// compiled once per child.
 template <class I, std::size_t K>
 using child_instance_t = behavior_instance<type_at_t<child_behaviors_t<I>, K>>;
+template <class I, std::size_t K>
+using child_slot_t = child_slot<K, child_instance_t<I, K>>;
 
 /// The K-th exception of behavior B, as a constant.
 template <class B, std::size_t K>
@@ -180,8 +180,8 @@ inline constexpr const auto& exception_v = boost::hana::at_c<K>(B::exceptions);
 /// compiled per behavior and condition to choose.
 template <class Env, class Condition>
 using condition_env_t = std::conditional_t<
-    !expr::reads_parameter_v<typename Condition::expression_type> &&
-        !expr::reads_child_status_v<typename Condition::expression_type>,
+    !expr::reads_parameter_v<typename std::remove_cvref_t<Condition>::expression_type> &&
+        !expr::reads_child_status_v<typename std::remove_cvref_t<Condition>::expression_type>,
     const detail::memory_environment<std::remove_cvref_t<decltype(std::declval<const Env&>().memory)>>&, const Env&>;
 
 template <class Behavior>
@@ -304,6 +304,7 @@ private:
     static void emplace_chosen(instance_core& core, RT& rt) {
         auto& i = static_cast<behavior_instance&>(core);
         i.reasons_.clear();
+        // one implementation: no dispatch, and one function fewer per behavior
         if constexpr (implementation_count == 1)
             init_children(rt, i.state_.template emplace<0>(),
                           std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{});
@@ -358,7 +359,7 @@ private:
         // 3. exceptions: each that holds sets the failed flag with its text
         bool exception = false;
         ((exception_v<Behavior, E>.holds(
-              static_cast<condition_env_t<env_type, std::remove_cvref_t<decltype(exception_v<Behavior, E>)>>>(env))
+              static_cast<condition_env_t<env_type, decltype(exception_v<Behavior, E>)>>(env))
               ? (exception = true, set_failed(rt, failure_reason::exception, exception_v<Behavior, E>.text))
               : void()),
          ...);
@@ -395,7 +396,7 @@ private:
     template <class RT>
     static void stop_children(instance_core& core, RT& rt, std::string_view why) {
         auto& i = static_cast<behavior_instance&>(core);
-        if constexpr (implementation_count == 1) {
+        if constexpr (implementation_count == 1) {  // as in emplace_chosen
             if (i.state_.index() != 0)
                 stop_children_of(rt, i.state_.template get<0>(), why,
                                  std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{});

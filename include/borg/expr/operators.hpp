@@ -188,8 +188,8 @@ struct binary {
     R rhs;
 
     /// `and` / `or` and the comparisons as plain bools (an unknown side
-    /// counts as false, as in eval): no maybe<bool> is built for the result,
-    /// which g++ would pass through the stack.
+    /// counts as false): no maybe<bool> is built for the result, which g++
+    /// would pass through the stack. eval is known(truth(env)).
     template <class Env>
         requires(!is_arithmetic_v<Op>)
     BORG_INLINE constexpr bool truth(const Env& env) const noexcept {
@@ -206,28 +206,21 @@ struct binary {
         }
     }
 
+    /// A logical or comparison node's value is its truth, always known (an
+    /// unknown side counts as false; the right side of `and` / `or` is
+    /// evaluated only when it decides); arithmetic is unknown when a side is.
     template <class Env>
     BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {
-        if constexpr (is_logical_v<Op>) {
-            // An unknown side counts as false; the right side is evaluated
-            // only when it decides (conditions have no side effects).
+        if constexpr (is_arithmetic_v<Op>) {
             const auto a = lhs.eval(env);
-            const bool x = a.known && a.value;
-            if (std::is_same_v<Op, op_and> ? !x : x) return known(x);
             const auto b = rhs.eval(env);
-            return known(b.known && b.value);
+            if (!a.known || !b.known) return {};
+            if constexpr (std::is_same_v<value_type, std::int64_t>)
+                return detail::integer_arithmetic<Op>(a.value, b.value);
+            else
+                return detail::float_arithmetic<Op>(detail::as_double(a.value), detail::as_double(b.value));
         } else {
-            const auto a = lhs.eval(env);
-            const auto b = rhs.eval(env);
-            if constexpr (is_arithmetic_v<Op>) {
-                if (!a.known || !b.known) return {};
-                if constexpr (std::is_same_v<value_type, std::int64_t>)
-                    return detail::integer_arithmetic<Op>(a.value, b.value);
-                else
-                    return detail::float_arithmetic<Op>(detail::as_double(a.value), detail::as_double(b.value));
-            } else {
-                return known(a.known && b.known && detail::compare<Op>(a.value, b.value));
-            }
+            return known(truth(env));
         }
     }
 };
@@ -259,10 +252,10 @@ struct unary {
 
     template <class Env>
     BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {
-        const auto a = operand.eval(env);
         if constexpr (std::is_same_v<Op, op_not>) {
-            return known(!(a.known && a.value));
+            return known(truth(env));
         } else {
+            const auto a = operand.eval(env);
             if (!a.known) return {};
             if constexpr (std::is_same_v<value_type, std::int64_t>) {
                 if (a.value == INT64_MIN) return {};
