@@ -106,12 +106,21 @@ int main(int argc, char** argv) {
         ->default_str(options.namespace_name);
     app.add_option("--dot", dot_path, "also write the behavior graph for Graphviz");
     app.add_flag("--check", check_only, "only check the config; write nothing");
+    long long max_errors = static_cast<long long>(options.max_errors);
+    app.add_option("--max-errors", max_errors, "print at most this many errors (0: all of them)")
+        ->default_str(std::to_string(options.max_errors));
     try {
         app.parse(argc, argv);
         if (!check_only && output_path.empty()) throw CLI::RequiredError("-o,--output");
     } catch (const CLI::ParseError& e) {
         return app.exit(e) == 0 ? 0 : 2;
     }
+    if (max_errors < 0) {
+        std::cerr << "borg-gen: error: --max-errors is a number of errors to print, 0 (all) or more, not "
+                  << max_errors << '\n';
+        return 2;
+    }
+    options.max_errors = static_cast<std::size_t>(max_errors);
 
     std::string error;
     std::vector<borg::gen::input_file> inputs;

@@ -45,9 +45,16 @@ generate_result generate(const std::vector<input_file>& files, const generate_op
         check_config(cfg, diag);
     }
     diag.sort();
-    for (const auto& d : diag.list())
+    std::size_t shown = 0;
+    for (const auto& d : diag.list()) {
+        if (options.max_errors != 0 && shown == options.max_errors) break;
         result.errors += sources.empty() ? d.message + "\n" : sources[d.where.file < sources.size() ? d.where.file : 0].format(d);
+        ++shown;
+    }
     result.error_count = diag.size();
+    if (shown != result.error_count)
+        result.errors += "borg-gen: " + std::to_string(result.error_count - shown) + " more error" +
+                         (result.error_count - shown == 1 ? "" : "s") + " not shown (--max-errors 0 shows every error)\n";
     if (!result.ok()) return result;
     result.header = emit_header(cfg, {options.namespace_name, bases});
     result.dot = emit_dot(cfg);

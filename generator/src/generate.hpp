@@ -9,12 +9,15 @@ namespace borg::gen {
 
 struct generate_options {
     std::string namespace_name = "borg_behaviors";
+    /// How many errors `errors` spells out, the first ones in file order
+    /// (0: all of them); error_count counts them all.
+    std::size_t max_errors = 20;
 };
 
 struct generate_result {
     std::string header;      // the C++ header, empty on errors
     std::string dot;         // the Graphviz graph, empty on errors
-    std::string errors;      // every error, formatted as FILE:LINE:COL: error: ...
+    std::string errors;      // the errors (up to max_errors), formatted as FILE:LINE:COL: error: ...
     std::size_t error_count = 0;
     [[nodiscard]] bool ok() const noexcept { return error_count == 0; }
 };

@@ -12,6 +12,7 @@
 // It must never crash, hang, leak or trip a sanitizer; the invariants below
 // abort (and so report the input) when borg-gen's results do not add up.
 
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -49,7 +50,16 @@ void check_result(const borg::gen::generate_result& r) {
     } else {
         expect(!r.errors.empty(), "errors counted, but no error text");
         expect(r.header.empty() && r.dot.empty(), "errors, but output anyway");
-        expect(count_of(r.errors, "error: ") >= r.error_count, "fewer error lines than errors");
+        // the first max_errors (by default) in full, then a note counting the rest
+        const std::size_t shown = std::min(r.error_count, borg::gen::generate_options{}.max_errors);
+        expect(count_of(r.errors, "error: ") >= shown, "fewer error lines than errors shown");
+        if (r.error_count > shown) {
+            const std::size_t rest = r.error_count - shown;
+            const std::string note = "borg-gen: " + std::to_string(rest) + (rest == 1 ? " more error" : " more errors") +
+                                     " not shown (--max-errors 0 shows every error)\n";
+            expect(r.errors.size() >= note.size() && r.errors.compare(r.errors.size() - note.size(), note.size(), note) == 0,
+                   "errors not shown, but no note at the end that counts them");
+        }
     }
 }
 

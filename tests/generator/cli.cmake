@@ -97,3 +97,27 @@ foreach(want "bad.config:2:1: error: memory key 'robot.x' is declared twice"
   expect("bad second config: missing '${want}' in:\n${err}" at GREATER -1)
 endforeach()
 expect("bad second config: a header was written" NOT EXISTS ${WORK}/multi_bad.hpp)
+
+# --max-errors: the first N errors, then a count of the rest; 0 shows all;
+# a negative number is refused before anything is read.
+execute_process(COMMAND "${BORG_GEN}" "${SOURCE}/tests/configs/mistakes.config" -o "${WORK}/m.hpp" --max-errors 1
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+expect("--max-errors 1: status ${rc}" rc EQUAL 1)
+foreach(want "mistakes.config:9:26: error: undeclared memory key 'cup.holdng'"
+             "borg-gen: 3 more errors not shown (--max-errors 0 shows every error)"
+             "4 errors in")
+  string(FIND "${err}" "${want}" at)
+  expect("--max-errors 1: missing '${want}' in:\n${err}" at GREATER -1)
+endforeach()
+string(FIND "${err}" "mistakes.config:12:41" at)
+expect("--max-errors 1: the second error was printed:\n${err}" at EQUAL -1)
+execute_process(COMMAND "${BORG_GEN}" "${SOURCE}/tests/configs/mistakes.config" -o "${WORK}/m.hpp" --max-errors 0
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+string(FIND "${err}" "mistakes.config:16:62" at)
+expect("--max-errors 0: the last error is missing:\n${err}" at GREATER -1)
+execute_process(COMMAND "${BORG_GEN}" "${SOURCE}/tests/configs/mistakes.config" -o "${WORK}/m.hpp" --max-errors -3
+                RESULT_VARIABLE rc ERROR_VARIABLE err)
+expect("--max-errors -3: status ${rc}, expected 2" rc EQUAL 2)
+string(FIND "${err}" "--max-errors is a number of errors to print, 0 (all) or more, not -3" at)
+expect("--max-errors -3: message: ${err}" at GREATER -1)
+expect("--max-errors -3: a header was written" NOT EXISTS ${WORK}/m.hpp)

@@ -1823,3 +1823,62 @@ children = [ { name = "l", behavior = "left" }, { name = "r", behavior = "right"
 )~");
     }
 }
+
+// ============================================================ how many errors are printed
+
+TEST_SUITE("error limit") {
+    /// `n` behaviors, each with a postcondition that reads an undeclared key
+    /// (one error each, on lines 2, 5, 8, ...).
+    std::string config_with_errors(int n) {
+        std::string text;
+        for (int i = 0; i != n; ++i)
+            text += "[b" + std::to_string(i) + "]\npostcondition = \"m.isnow(nosuch.key == true)\"\n\n";
+        return with_schema(text);
+    }
+
+    TEST_CASE("past max_errors the errors are counted, not printed, and a note says how many") {
+        const borg::gen::generate_result r = borg::gen::generate(std::string(file_name), config_with_errors(25));
+        INFO("errors:\n", r.errors);
+        CHECK_FALSE(r.ok());
+        CHECK(r.header.empty());
+        CHECK(r.error_count == 25);
+        const std::vector<reported_error> got = parse_errors(r.errors);
+        REQUIRE(got.size() == 20);  // the default limit
+        for (std::size_t i = 0; i != got.size(); ++i) {
+            CAPTURE(i);
+            CHECK(got[i].line == 2 + 3 * i);  // the first ones, in file order
+            CHECK(got[i].message.find("undeclared memory key 'nosuch.key'") != std::string::npos);
+        }
+        CHECK(r.errors.find("borg-gen: 5 more errors not shown (--max-errors 0 shows every error)\n") !=
+              std::string::npos);
+    }
+
+    /// generate() on config_with_errors(errors), printing at most max_errors.
+    borg::gen::generate_result generate_limited(int errors, std::size_t max_errors) {
+        borg::gen::generate_options options;
+        options.max_errors = max_errors;
+        return borg::gen::generate(std::string(file_name), config_with_errors(errors), options);
+    }
+
+    TEST_CASE("one error past the limit is named in the singular") {
+        const borg::gen::generate_result r = generate_limited(4, 3);
+        CHECK(r.error_count == 4);
+        CHECK(parse_errors(r.errors).size() == 3);
+        CHECK(r.errors.find("borg-gen: 1 more error not shown") != std::string::npos);
+    }
+
+    TEST_CASE("max_errors 0 prints every error; at the limit there is no note") {
+        struct limit_case {
+            int errors;
+            std::size_t max_errors;
+        };
+        for (const limit_case c : {limit_case{25, 0}, limit_case{3, 3}}) {
+            CAPTURE(c.errors);
+            CAPTURE(c.max_errors);
+            const borg::gen::generate_result r = generate_limited(c.errors, c.max_errors);
+            CHECK(r.error_count == static_cast<std::size_t>(c.errors));
+            CHECK(parse_errors(r.errors).size() == static_cast<std::size_t>(c.errors));  // all printed
+            CHECK(r.errors.find("not shown") == std::string::npos);
+        }
+    }
+}
