@@ -21,6 +21,11 @@ std::string namespace_problem(const std::string& ns) {
     return {};
 }
 
+std::string errors_not_shown_note(std::size_t count) {
+    return "borg-gen: " + std::to_string(count) + (count == 1 ? " more error" : " more errors") +
+           " not shown (--max-errors 0 shows every error)\n";
+}
+
 generate_result generate(const std::string& file_name, const std::string& text, const generate_options& options) {
     return generate(std::vector<input_file>{{file_name, text}}, options);
 }
@@ -52,9 +57,7 @@ generate_result generate(const std::vector<input_file>& files, const generate_op
         ++shown;
     }
     result.error_count = diag.size();
-    if (shown != result.error_count)
-        result.errors += "borg-gen: " + std::to_string(result.error_count - shown) + " more error" +
-                         (result.error_count - shown == 1 ? "" : "s") + " not shown (--max-errors 0 shows every error)\n";
+    if (shown != result.error_count) result.errors += errors_not_shown_note(result.error_count - shown);
     if (!result.ok()) return result;
     result.header = emit_header(cfg, {options.namespace_name, bases});
     result.dot = emit_dot(cfg);

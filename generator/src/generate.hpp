@@ -38,6 +38,9 @@ struct input_file {
 /// them, then their behaviors.
 [[nodiscard]] generate_result generate(const std::vector<input_file>& files, const generate_options& options = {});
 
+/// The line that ends `errors` when `count` errors are left out of it.
+[[nodiscard]] std::string errors_not_shown_note(std::size_t count);
+
 /// Why `ns` cannot be a C++ namespace name (a or a::b), or empty.
 [[nodiscard]] std::string namespace_problem(const std::string& ns);
 

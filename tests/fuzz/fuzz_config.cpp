@@ -54,9 +54,7 @@ void check_result(const borg::gen::generate_result& r) {
         const std::size_t shown = std::min(r.error_count, borg::gen::generate_options{}.max_errors);
         expect(count_of(r.errors, "error: ") >= shown, "fewer error lines than errors shown");
         if (r.error_count > shown) {
-            const std::size_t rest = r.error_count - shown;
-            const std::string note = "borg-gen: " + std::to_string(rest) + (rest == 1 ? " more error" : " more errors") +
-                                     " not shown (--max-errors 0 shows every error)\n";
+            const std::string note = borg::gen::errors_not_shown_note(r.error_count - shown);
             expect(r.errors.size() >= note.size() && r.errors.compare(r.errors.size() - note.size(), note.size(), note) == 0,
                    "errors not shown, but no note at the end that counts them");
         }
