@@ -2,6 +2,7 @@
 // and nothing else, so that the compile time and the object's size are the
 // cost of the graph. BORG_SCALING_* as for tick_scaling.cpp.
 #include BORG_SCALING_HEADER
+#define BORG_SCALING_NO_HAND_GRAPH  // the implementations only: the hand-written graph is not this program's
 #include BORG_SCALING_GRAPH
 
 #include <borg/executive.hpp>

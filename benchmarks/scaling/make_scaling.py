@@ -18,7 +18,9 @@ OUT.config goes to borg-gen. OUT.hpp holds, for namespace NS:
   - NS::hand_graph: the same graph written as plain C++ (arrays of states,
     one function per node, if chains), with the same freshness rule and the
     same order of work per tick as borg's executive (postcondition, timeout,
-    exceptions, children in declared order).
+    exceptions, children in declared order). A file that defines
+    BORG_SCALING_NO_HAND_GRAPH before including OUT.hpp does without it
+    (build_cost_tick.cpp: the build cost of a borg program alone).
 """
 import argparse
 import os
@@ -116,6 +118,8 @@ def cpp_text(n, ns):
     out += [
         "}",
         "",
+        "#ifndef BORG_SCALING_NO_HAND_GRAPH  // (build_cost_tick.cpp measures a borg program alone)",
+        "",
         "/// The same graph by hand: one state per node, one function per node.",
         "struct hand_graph {",
         "    enum class st : std::uint8_t { idle, running, finished, stopped };",
@@ -173,7 +177,7 @@ def cpp_text(n, ns):
                 "        }",
             ]
         out.append("    }")
-    out += ["};", "", f"}}  // namespace {ns}", ""]
+    out += ["};", "", "#endif  // BORG_SCALING_NO_HAND_GRAPH", "", f"}}  // namespace {ns}", ""]
     return "\n".join(out)
 
 

@@ -63,8 +63,20 @@ constexpr const auto& children_of() noexcept {
     }
 }
 
+namespace detail {
+/// T, of the `const T&` that children_of returns. (Not std::remove_cvref_t:
+/// that instantiates three classes of the standard library per
+/// implementation, of which a graph has thousands.)
+template <class Ref>
+struct referenced;
+template <class T>
+struct referenced<const T&> {
+    using type = T;
+};
+}  // namespace detail
+
 template <class I>
-using children_tuple_t = std::remove_cvref_t<decltype(children_of<I>())>;
+using children_tuple_t = typename detail::referenced<decltype(children_of<I>())>::type;
 
 namespace detail {
 template <class Tuple>
@@ -123,7 +135,7 @@ template <class B, class... Path>
 struct containment_check {
     template <class I, class C>
     static constexpr bool child_ok() {
-        if constexpr (std::is_same_v<C, B> || (std::is_same_v<C, Path> || ...))
+        if constexpr (__is_same(C, B) || (__is_same(C, Path) || ...))  // (see borg/type_list.hpp)
             return behavior_contains_itself<C, I, Path..., B>::value;
         else
             return containment_check<C, Path..., B>::value;
@@ -187,13 +199,13 @@ struct implementations_wasever<type_list<I...>> {
 template <class Tuple>
 struct exceptions_wasever;
 template <class... E>
-struct exceptions_wasever<boost::hana::tuple<E...>> {
+struct exceptions_wasever<const boost::hana::tuple<E...>> {  // B::exceptions, a constexpr member
     using type = expr::concat_t<expr::wasever_nodes_t<typename E::expression_type>...>;
 };
 template <class B>
 struct behavior_wasever {
     using type = expr::concat_t<expr::wasever_nodes_t<typename decltype(B::postcondition)::expression_type>,
-                                typename exceptions_wasever<std::remove_cvref_t<decltype(B::exceptions)>>::type,
+                                typename exceptions_wasever<decltype(B::exceptions)>::type,
                                 typename implementations_wasever<typename B::implementations>::type>;
 };
 template <class Behaviors>

@@ -5,7 +5,7 @@
 // parameters, its failure reasons and the state of its running
 // implementation, i.e. the user's implementation object and the instances
 // of its children. The implementations of one behavior share storage
-// (borg::one_of): only one runs at a time.
+// (borg/implementation_storage.hpp): only one runs at a time.
 //
 // The tick of a running instance (see README "The tick"):
 //   1. postcondition true -> finished: running children are stopped, the
@@ -33,8 +33,8 @@
 #include "borg/expr/reads_parameter.hpp"
 #include "borg/graph.hpp"
 #include "borg/implementation_hooks.hpp"
+#include "borg/implementation_storage.hpp"
 #include "borg/instance_core.hpp"
-#include "borg/one_of.hpp"
 #include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
 #include "borg/trace.hpp"
@@ -86,7 +86,7 @@ template <class I>
 struct implementation_state {
     using declaration = I;
     // An aggregate, without a constructor of its own to compile per
-    // implementation: one_of::emplace builds it with `{}`, member by member,
+    // implementation: build_state builds it with `{}`, member by member,
     // rather than value-initializing it (which would first zero all of its
     // bytes, the whole subtree of instances below it, at every start).
     typename I::type implementation{};
@@ -186,6 +186,7 @@ using condition_env_t = std::conditional_t<
 
 template <class Behavior>
 class behavior_instance : public instance_core {
+
     // A parent starts, stops and names its children through the rare paths
     // of instance_core directly, with the child's steps.
     template <class>
@@ -264,7 +265,7 @@ public:
     template <class RT>
     void tick(RT& rt) {
         if constexpr (implementation_count == 1)  // running: the one implementation is alive
-            tick_running(rt, state_.template get<0>(), std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{},
+            tick_running(rt, state_.template at<0>(), std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{},
                          std::make_index_sequence<exception_count>{});
         else
             with_implementation([&](auto& st) {
@@ -286,10 +287,13 @@ public:
     /// The state of the running implementation, if it is I.
     template <class I>
     [[nodiscard]] implementation_state<I>* state_of() noexcept {
-        return state_.template get_if<index_of_v<implementations, I>>();
+        constexpr std::size_t k = index_of_v<implementations, I>;
+        return alive_ && implementation_ == k ? &state_.template at<k>() : nullptr;
     }
 
 private:
+    using storage_type = typename detail::storage_for<implementation_state, implementations>::type;
+
     /// B's steps for the shared rare paths, and where B's selector is.
     template <class RT>
     static behavior_access<RT> access(RT& rt) noexcept {
@@ -306,12 +310,12 @@ private:
         i.reasons_.clear();
         // one implementation: no dispatch, and one function fewer per behavior
         if constexpr (implementation_count == 1)
-            init_children(rt, i.state_.template emplace<0>(),
+            init_children(rt, i.state_.template build<0>(),
                           std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{});
         else
             i.emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
     }
-    static void reset_state(instance_core& core) noexcept { static_cast<behavior_instance&>(core).state_.reset(); }
+    static void reset_state(instance_core& core) noexcept { static_cast<behavior_instance&>(core).state_.destroy(); }
 
     /// The running implementation's on_start(ctx) (OnStart) or on_stop(ctx), if it has one.
     template <class RT, bool OnStart>
@@ -397,8 +401,8 @@ private:
     static void stop_children(instance_core& core, RT& rt, std::string_view why) {
         auto& i = static_cast<behavior_instance&>(core);
         if constexpr (implementation_count == 1) {  // as in emplace_chosen
-            if (i.state_.index() != 0)
-                stop_children_of(rt, i.state_.template get<0>(), why,
+            if (i.alive_)
+                stop_children_of(rt, i.state_.template at<0>(), why,
                                  std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{});
         } else {
             i.stop_children_in(rt, why, std::make_index_sequence<implementation_count>{});
@@ -406,8 +410,8 @@ private:
     }
     template <class RT, std::size_t... K>
     void stop_children_in(RT& rt, std::string_view why, std::index_sequence<K...>) {
-        const std::size_t active = state_.index();
-        ((active == K + 1 ? stop_children_of(rt, state_.template get<K>(), why,
+        if (!alive_) return;
+        ((implementation_ == K ? stop_children_of(rt, state_.template at<K>(), why,
                                              std::make_index_sequence<child_count_v<type_at_t<implementations, K>>>{})
                           : void()),
          ...);
@@ -424,7 +428,7 @@ private:
     template <class RT, std::size_t... K>
     void emplace_implementation(RT& rt, std::index_sequence<K...>) {
         (void)((implementation_ == K
-                    ? (init_children(rt, state_.template emplace<K>(),
+                    ? (init_children(rt, state_.template build<K>(),
                                      std::make_index_sequence<child_count_v<type_at_t<implementations, K>>>{}),
                        true)
                     : false) ||
@@ -445,7 +449,7 @@ private:
     template <class F>
     void with_implementation(F&& f) {
         if constexpr (implementation_count == 1) {
-            if (state_.index() == 1) f(state_.template get<0>());
+            if (alive_) f(state_.template at<0>());
         } else {
             visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
         }
@@ -453,23 +457,16 @@ private:
     template <class F>
     void with_implementation(F&& f) const {
         if constexpr (implementation_count == 1) {
-            if (state_.index() == 1) f(*state_.template get_if<0>());
+            if (alive_) f(state_.template at<0>());
         } else {
             visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
         }
     }
     template <class Self, class F, std::size_t... K>
     static void visit_implementation(Self& self, F& f, std::index_sequence<K...>) {
-        const std::size_t active = self.state_.index();
-        (void)((active == K + 1 ? (f(*self.state_.template get_if<K>()), true) : false) || ...);
+        if (!self.alive_) return;
+        (void)((self.implementation_ == K ? (f(self.state_.template at<K>()), true) : false) || ...);
     }
-
-    template <class List>
-    struct states_of;
-    template <class... I>
-    struct states_of<type_list<I...>> {
-        using type = one_of<implementation_state<I>...>;
-    };
 
     // A step that no implementation of B needs is null, and not instantiated.
     template <class RT, bool OnStart>
@@ -485,6 +482,11 @@ private:
         else return static_cast<void (*)(instance_core&, RT&, std::string_view)>(nullptr);
     }
 
+    static constexpr auto reset_step() noexcept {  // null: alive_ alone frees the storage
+        if constexpr (storage_type::trivially_destructible) return static_cast<void (*)(instance_core&) noexcept>(nullptr);
+        else return &reset_state;
+    }
+
     /// B's steps, for the rare paths of instance_core.
     template <class RT>
     static constexpr behavior_steps<RT> steps{
@@ -495,14 +497,14 @@ private:
         hook_step<RT, true>(),
         hook_step<RT, false>(),
         stop_children_step<RT>(),
-        &reset_state,
+        reset_step(),
         &detail::erased_selector<selector_type<RT>>::choose,
         &detail::erased_selector<selector_type<RT>>::record,
     };
 
     params_type params_{};
     reasons_type reasons_{};
-    typename states_of<implementations>::type state_{};
+    storage_type state_;  // the running implementation's state (see borg/implementation_storage.hpp)
 };
 
 }  // namespace borg

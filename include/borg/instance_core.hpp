@@ -68,7 +68,7 @@ struct behavior_steps {
     unsigned retry_next;
     seconds timeout;
     /// Clears the reasons, then builds the state of the implementation
-    /// begin_attempt chose, its children named and numbered.
+    /// begin_attempt chose (none is alive), its children named and numbered.
     void (*emplace)(instance_core&, RT&);
     /// The running implementation's on_start(ctx) / on_stop(ctx); null
     /// when no implementation of B may have one.
@@ -77,7 +77,8 @@ struct behavior_steps {
     /// Stops the running implementation's children; null when no
     /// implementation of B has children.
     void (*stop_children)(instance_core&, RT&, std::string_view why);
-    /// Destroys the running implementation's state.
+    /// Destroys the running implementation's state; null when every
+    /// implementation state of B is trivially destructible.
     void (*reset)(instance_core&) noexcept;
     /// B's selector (see behavior_access), through code shared by all
     /// behaviors whose selectors have the same type.
@@ -127,10 +128,11 @@ protected:
         id_ = id;
     }
 
-    /// A new start: no implementation tried yet, `retries` retries allowed.
+    /// A new start: no implementation tried yet, `retries` retries allowed
+    /// (at most 64 can happen: each tries an implementation not tried yet).
     constexpr void begin_start(unsigned retries) noexcept {
         tried_ = 0;
-        retries_left_ = retries;
+        retries_left_ = static_cast<std::uint8_t>(retries < 64 ? retries : 64);
     }
     /// Implementation `choice` runs from `now`; the flags of the last run are gone.
     constexpr void begin_attempt(std::size_t choice, seconds now, seconds timeout) noexcept {
@@ -194,8 +196,10 @@ protected:
             report(rt, trace_event::selection_refused, "the selector chose no implementation");
             return;
         }
+        if (alive_) free_state(b);  // (a run always frees its state as it ends)
         begin_attempt(choice, rt.now(), b.steps->timeout);
         b.steps->emplace(*this, rt);
+        alive_ = true;
         report(rt, trace_event::start, why);
         if (b.steps->on_start != nullptr) b.steps->on_start(*this, rt);
     }
@@ -226,7 +230,15 @@ protected:
             b.steps->record(b.selector, implementation_,
                             {how == run_end::finished && !failed_, rt.now() - started_at_});
         report(rt, how == run_end::finished ? trace_event::finish : trace_event::stop, why);
-        b.steps->reset(*this);
+        free_state(b);
+    }
+
+    /// Destroys the implementation's state (nothing to run when it is
+    /// trivially destructible: alive_ alone says the storage is free).
+    template <class RT>
+    void free_state(behavior_access<RT> b) noexcept {
+        if (b.steps->reset != nullptr) b.steps->reset(*this);
+        alive_ = false;
     }
 
     /// retry_next: after a failure, the next best implementation not tried
@@ -256,7 +268,8 @@ protected:
     bool failed_ = false;
     bool stop_on_exception_ = false;
     std::uint8_t implementation_ = no_implementation;
-    unsigned retries_left_ = 0;
+    std::uint8_t retries_left_ = 0;
+    bool alive_ = false;  // the state of implementation_ is built (see borg/implementation_storage.hpp)
     seconds deadline_ = std::numeric_limits<double>::quiet_NaN();  // NaN: no timeout to come
     std::uint32_t id_ = 0;
     std::uint64_t tried_ = 0;  // implementations tried in this start (bit i)

@@ -7,7 +7,11 @@
 // Lookups go through overload resolution over indexed bases, concatenation
 // through fold expressions of at most sixteen lists, and de-duplication
 // through constexpr loops or a set of bases (no address comparisons: those
-// are not constant expressions under the sanitizers).
+// are not constant expressions under the sanitizers). Types are compared
+// with the compilers' __is_same and __is_base_of (g++ and clang), not
+// std::is_same_v and std::is_base_of_v: those instantiate a class of the
+// standard library for each pair of types asked about, of which a graph
+// has many thousands.
 #pragma once
 
 #include <array>
@@ -49,7 +53,7 @@ struct type_at<type_list<Ts...>, I> {
 template <class List, class T>
 struct list_contains;
 template <class... Ts, class T>
-struct list_contains<type_list<Ts...>, T> : std::bool_constant<(std::is_same_v<Ts, T> || ...)> {};
+struct list_contains<type_list<Ts...>, T> : std::bool_constant<(__is_same(Ts, T) || ...)> {};
 
 /// Concatenation as a fold: type_list<A...> + type_list<B...>.
 template <class... A, class... B>
@@ -93,7 +97,7 @@ template <class... Ts>
 struct first_occurrences {
     template <class T>
     static constexpr std::size_t first_index() noexcept {
-        constexpr bool same[] = {std::is_same_v<T, Ts>...};
+        constexpr bool same[] = {__is_same(T, Ts)...};
         std::size_t i = 0;
         while (!same[i]) ++i;
         return i;
@@ -127,7 +131,7 @@ struct unique<type_list<Ts...>> {
     using type = decltype(pick(std::make_index_sequence<firsts::value.count>{}));
 };
 
-/// A set of distinct types, asked with std::is_base_of_v<type_tag<T>, type_set<...>>.
+/// A set of distinct types, asked with __is_base_of(type_tag<T>, type_set<...>).
 template <class T>
 struct type_tag {};
 template <class... Ts>
@@ -143,7 +147,7 @@ struct merge_distinct {
 template <class... A, class... B, class... Rest>
 struct merge_distinct<type_list<A...>, type_list<B...>, Rest...> {
     using kept = typename concat_chunks<type_list<>,
-                                        typename kept_if<!std::is_base_of_v<type_tag<B>, type_set<A...>>, B>::type...>::type;
+                                        typename kept_if<!__is_base_of(type_tag<B>, type_set<A...>), B>::type...>::type;
     using type = typename merge_distinct<decltype(type_list<A...>{} + kept{}), Rest...>::type;
 };
 

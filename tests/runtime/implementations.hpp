@@ -320,6 +320,21 @@ struct big_b {
     }
 };
 
+// ---------------------------------------------------------------- implementation lifetimes
+/// Counts the implementation objects alive: built at each start, destroyed at each end.
+struct life_counter {
+    static inline int alive = 0;
+    static inline int built = 0;
+    int serial = ++built;
+    life_counter() noexcept { ++alive; }
+    ~life_counter() { --alive; }
+    life_counter(const life_counter&) = delete;
+    life_counter& operator=(const life_counter&) = delete;
+};
+struct life_a : life_counter {};
+struct life_b : life_counter {};
+struct lifetime_parent_1 : life_counter {};
+
 // ---------------------------------------------------------------- the architecture's example A.2
 struct goto_location_direct : rtt::logged<"goto_location_direct"> {};
 struct goto_location_waypoints : rtt::logged<"goto_location_waypoints"> {};

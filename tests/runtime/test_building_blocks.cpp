@@ -1,14 +1,15 @@
 // The building blocks under the executive that keep a graph of a thousand
-// behaviors cheap to compile: flat type-list operations, one_of (the
-// storage of a running implementation), child_slots, the hook probe.
+// behaviors cheap to compile: flat type-list operations, implementation
+// storage (where a running implementation lives), child_slots, the hook probe.
 #include <doctest/doctest.h>
 
+#include <cstdint>
 #include <type_traits>
 #include <utility>
 
 #include <borg/child_slots.hpp>
 #include <borg/implementation_hooks.hpp>
-#include <borg/one_of.hpp>
+#include <borg/implementation_storage.hpp>
 #include <borg/type_list.hpp>
 
 namespace {
@@ -62,7 +63,7 @@ static_assert(borg::may_have_on_stop_v<with_stop_template> && !borg::may_have_up
 static_assert(borg::may_have_on_start_v<inherits_start>);
 static_assert(borg::may_have_update_v<closed>);  // cannot be probed: assumed to have one
 
-// ---------------------------------------------------------------- one_of
+// ---------------------------------------------------------------- implementation storage
 
 struct counted {
     static inline int alive = 0;
@@ -78,33 +79,37 @@ struct big {
 
 }  // namespace
 
-TEST_CASE("one_of holds at most one object, value-initialized, and destroys it") {
+template <class... States>
+using storage_of = borg::detail::implementation_storage<(std::is_trivially_destructible_v<States> && ...), States...>;
+
+TEST_CASE("implementation storage: one state at a time, value-initialized, destroyed with its owner") {
     REQUIRE(counted::alive == 0);
     {
-        borg::one_of<counted, big> s;
-        CHECK(s.index() == 0);
-        CHECK(s.get_if<0>() == nullptr);
-        counted& c = s.emplace<0>();
-        CHECK(s.index() == 1);
+        storage_of<counted, big> s;
+        counted& c = s.build<0>();
         CHECK(c.value == 7);
         CHECK(counted::alive == 1);
-        CHECK(s.get_if<0>() == &c);
-        CHECK(s.get_if<1>() == nullptr);
-        big& b = s.emplace<1>();  // the counted one is destroyed first
+        CHECK(&s.at<0>() == &c);
+        s.destroy();
         CHECK(counted::alive == 0);
-        CHECK(s.index() == 2);
+        big& b = s.build<1>();  // the same bytes, now a big
         CHECK(b.d[3] == 0.0);
-        s.emplace<0>();
-        CHECK(counted::alive == 1);
-        s.reset();
+        CHECK(static_cast<void*>(&b) == static_cast<void*>(&c));
+        s.destroy();  // a big: nothing to run
         CHECK(counted::alive == 0);
-        CHECK(s.index() == 0);
-        s.emplace<0>();
+        s.build<0>();
+        CHECK(counted::alive == 1);
     }
     CHECK(counted::alive == 0);  // the destructor destroyed the one alive
-    static_assert(std::is_trivially_destructible_v<borg::one_of<big, int>>);
-    static_assert(!std::is_trivially_destructible_v<borg::one_of<counted>>);
-    static_assert(sizeof(borg::one_of<big, char>) <= sizeof(big) + alignof(big));
+    {
+        storage_of<counted> s;  // none built: the destructor destroys nothing
+    }
+    CHECK(counted::alive == 0);
+    static_assert(std::is_trivially_destructible_v<storage_of<big, int>>);
+    static_assert(std::is_trivially_default_constructible_v<storage_of<big, int>>);
+    static_assert(!std::is_trivially_destructible_v<storage_of<counted>>);
+    static_assert(sizeof(storage_of<big, char>) == sizeof(big));
+    static_assert(storage_of<big, int>::trivially_destructible && !storage_of<big, counted>::trivially_destructible);
 }
 
 TEST_CASE("child_slots: child_at finds each child, apply passes them in order") {

@@ -70,3 +70,73 @@ TEST_CASE("nothing is allocated by start, tick, restart or stop") {
     CHECK(allocations.load() == before);
     CHECK(learn.observer().size() > 0);
 }
+
+TEST_CASE("an implementation object lives exactly as long as its run: built at the start, destroyed at its end") {
+    const int& alive = rt::life_counter::alive;
+    const int& built = rt::life_counter::built;
+    REQUIRE(alive == 0);
+    // trivially destructible instances need no destructor; others destroy what is alive
+    static_assert(std::is_trivially_destructible_v<borg::behavior_instance<rt::big>>);
+    static_assert(!std::is_trivially_destructible_v<borg::behavior_instance<rt::lifetime>>);
+    static_assert(!std::is_trivially_destructible_v<borg::behavior_instance<rt::lifetime_parent>>);
+    {
+        borg::executive<rt::lifetime> exec;
+        auto& m = exec.memory();
+        exec.start();
+        CHECK(alive == 1);  // built by the start
+        exec.tick(0.0);
+        REQUIRE(exec.status() == borg::status::running);
+        const std::string_view first = exec.root().implementation_name();
+        const int built_before_retry = built;
+
+        // an exception fails it; retry_next replaces it by the other implementation
+        m.write<rt::keys::life_boom>(true, 1.0);
+        exec.tick(1.0);
+        REQUIRE(exec.status() == borg::status::running);
+        CHECK(exec.root().implementation_name() != first);
+        CHECK(alive == 1);
+        CHECK(built == built_before_retry + 1);
+
+        // stopped: destroyed
+        exec.stop();
+        CHECK(exec.status() == borg::status::stopped);
+        CHECK(alive == 0);
+
+        // started again, then started while running: the running one is destroyed first
+        m.write<rt::keys::life_boom>(false, 2.0);
+        exec.start();
+        exec.tick(2.0);
+        CHECK(alive == 1);
+        exec.start();
+        CHECK(alive == 1);
+        CHECK(built == built_before_retry + 3);
+
+        // finished: destroyed
+        m.write<rt::keys::life_done>(true, 3.0);
+        exec.tick(3.0);
+        CHECK(exec.status() == borg::status::finished);
+        CHECK(alive == 0);
+
+        exec.start();  // left running for the executive's destructor
+        CHECK(alive == 1);
+    }
+    CHECK(alive == 0);  // the executive destroyed the one alive
+
+    {
+        borg::executive<rt::lifetime_parent> exec;
+        auto& m = exec.memory();
+        exec.start();
+        exec.tick(0.0);
+        CHECK(alive == 2);  // the parent's implementation and its child's
+        REQUIRE(exec.find("lifetime_parent/life")->state == borg::status::running);
+        m.write<rt::keys::life_done>(true, 1.0);
+        exec.tick(1.0);
+        CHECK(exec.find("lifetime_parent/life")->state == borg::status::finished);
+        CHECK(alive == 1);  // the child's is gone, the parent's runs on
+        m.write<rt::keys::life_done>(false, 2.0);
+        exec.start();  // restarted: the parent's destroyed and rebuilt, a new child built
+        exec.tick(2.0);
+        CHECK(alive == 2);
+    }
+    CHECK(alive == 0);  // parent and child, destroyed with the executive
+}
