@@ -15,6 +15,7 @@
 #include "borg/expr/wasever_nodes.hpp"
 #include "borg/fixed_string.hpp"
 #include "borg/type_list.hpp"
+#include "borg/unqualified.hpp"
 
 namespace borg {
 
@@ -63,20 +64,8 @@ constexpr const auto& children_of() noexcept {
     }
 }
 
-namespace detail {
-/// T, of the `const T&` that children_of returns. (Not std::remove_cvref_t:
-/// that instantiates three classes of the standard library per
-/// implementation, of which a graph has thousands.)
-template <class Ref>
-struct referenced;
-template <class T>
-struct referenced<const T&> {
-    using type = T;
-};
-}  // namespace detail
-
 template <class I>
-using children_tuple_t = typename detail::referenced<decltype(children_of<I>())>::type;
+using children_tuple_t = detail::unqualified_t<decltype(children_of<I>())>;
 
 namespace detail {
 template <class Tuple>

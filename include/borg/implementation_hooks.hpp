@@ -23,7 +23,7 @@ struct hook_names {
 template <class T>
 struct hook_probe : T, hook_names {};
 template <class T>
-concept derivable_class = std::is_class_v<T> && !std::is_final_v<T>;
+concept derivable_class = __is_class(T) && !__is_final(T);  // (builtins: no std class per T)
 }  // namespace detail
 
 namespace detail {

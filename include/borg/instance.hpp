@@ -38,6 +38,7 @@
 #include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
 #include "borg/trace.hpp"
+#include "borg/unqualified.hpp"
 
 namespace borg {
 
@@ -124,6 +125,7 @@ struct memory_environment {
 /// implementation I: the memory, B's parameters, and I's children.
 template <class Memory, class B, class I>
 struct instance_environment : detail::memory_environment<Memory> {
+    using memory_type = Memory;
     const typename B::params_type& parameters;
     const implementation_state<I>& state;
 
@@ -178,11 +180,22 @@ inline constexpr const auto& exception_v = boost::hana::at_c<K>(B::exceptions);
 /// else Env. The tick evaluates `c.holds(static_cast<condition_env_t<Env,
 /// C>>(env))`: a cast to a base, not a function, so that nothing is
 /// compiled per behavior and condition to choose.
+namespace detail {
+template <bool MemoryAlone>
+struct condition_env_of {  // (one class per answer, not std::conditional_t per behavior and condition)
+    template <class Env>
+    using type = const memory_environment<typename Env::memory_type>&;
+};
+template <>
+struct condition_env_of<false> {
+    template <class Env>
+    using type = const Env&;
+};
+}  // namespace detail
 template <class Env, class Condition>
-using condition_env_t = std::conditional_t<
-    !expr::reads_parameter_v<typename std::remove_cvref_t<Condition>::expression_type> &&
-        !expr::reads_child_status_v<typename std::remove_cvref_t<Condition>::expression_type>,
-    const detail::memory_environment<std::remove_cvref_t<decltype(std::declval<const Env&>().memory)>>&, const Env&>;
+using condition_env_t = typename detail::condition_env_of<
+    !expr::reads_parameter_v<typename detail::unqualified_t<Condition>::expression_type> &&
+    !expr::reads_child_status_v<typename detail::unqualified_t<Condition>::expression_type>>::template type<Env>;
 
 template <class Behavior>
 class behavior_instance : public instance_core {
@@ -269,7 +282,7 @@ public:
                          std::make_index_sequence<exception_count>{});
         else
             with_implementation([&](auto& st) {
-                using I = typename std::remove_reference_t<decltype(st)>::declaration;
+                using I = typename detail::unqualified_t<decltype(st)>::declaration;
                 tick_running(rt, st, std::make_index_sequence<child_count_v<I>>{},
                              std::make_index_sequence<exception_count>{});
             });
@@ -301,7 +314,7 @@ private:
     }
 
     template <class RT>
-    using selector_type = std::remove_reference_t<decltype(std::declval<RT&>().template selector<Behavior>())>;
+    using selector_type = detail::unqualified_t<decltype(std::declval<RT&>().template selector<Behavior>())>;
 
     /// The steps (each compiled once per behavior, called through `steps`).
     template <class RT>
@@ -322,7 +335,7 @@ private:
     static void call_hook(instance_core& core, RT& rt) {
         auto& i = static_cast<behavior_instance&>(core);
         i.with_implementation([&](auto& st) {
-            using I = typename std::remove_reference_t<decltype(st)>::declaration;
+            using I = typename detail::unqualified_t<decltype(st)>::declaration;
             if constexpr (OnStart ? may_have_on_start_v<typename I::type> : may_have_on_stop_v<typename I::type>) {
                 implementation_context<Behavior, I, RT> ctx{i, st, rt};
                 if constexpr (OnStart) {
@@ -346,7 +359,7 @@ private:
     // a class template much more slowly).
     template <class RT, class I, std::size_t... C, std::size_t... E>
     void tick_running(RT& rt, implementation_state<I>& st, std::index_sequence<C...>, std::index_sequence<E...>) {
-        using memory_type = std::remove_cvref_t<decltype(rt.memory())>;
+        using memory_type = detail::unqualified_t<decltype(rt.memory())>;
         using env_type = instance_environment<memory_type, Behavior, I>;
         const env_type env{{rt.memory()}, params_, st};
 
