@@ -14,7 +14,7 @@ namespace borg::expr {
 /// empty for a condition written in C++.
 template <condition_node E>
 struct named_condition {
-    static_assert(std::is_same_v<value_type_of_t<E>, bool>,
+    static_assert(__is_same(value_type_of_t<E>, bool),
                   "borg condition: a precondition, postcondition or exception must be a bool "
                   "condition; compare the value first, e.g. (x > 0)");
     using expression_type = E;

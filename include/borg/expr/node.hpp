@@ -16,22 +16,23 @@
 #include "borg/attributes.hpp"
 #include "borg/expr/value.hpp"
 #include "borg/type_list.hpp"
+#include "borg/unqualified.hpp"
 
 namespace borg::expr {
 
 /// A node of a condition expression.
 template <class T>
 concept condition_node = requires {
-    typename std::remove_cvref_t<T>::value_type;
-    typename std::remove_cvref_t<T>::keys_read;
-    { std::remove_cvref_t<T>::reads_child_status } -> std::convertible_to<bool>;
-    { std::remove_cvref_t<T>::has_memory_query } -> std::convertible_to<bool>;
-    requires std::remove_cvref_t<T>::is_condition_node;
+    typename borg::detail::unqualified_t<T>::value_type;
+    typename borg::detail::unqualified_t<T>::keys_read;
+    { borg::detail::unqualified_t<T>::reads_child_status } -> std::convertible_to<bool>;
+    { borg::detail::unqualified_t<T>::has_memory_query } -> std::convertible_to<bool>;
+    requires borg::detail::unqualified_t<T>::is_condition_node;
 };
 
 /// The memory keys a condition reads, each once.
 template <condition_node E>
-using keys_read_t = typename std::remove_cvref_t<E>::keys_read;
+using keys_read_t = typename borg::detail::unqualified_t<E>::keys_read;
 
 /// True when a condition reads at least one memory key.
 template <condition_node E>
@@ -39,15 +40,15 @@ inline constexpr bool reads_memory_v = keys_read_t<E>::size != 0;
 
 /// True when a condition names the status of a child behavior.
 template <condition_node E>
-inline constexpr bool reads_child_status_v = std::remove_cvref_t<E>::reads_child_status;
+inline constexpr bool reads_child_status_v = borg::detail::unqualified_t<E>::reads_child_status;
 
 /// True when m.isnow or m.wasever appears in a condition.
 template <condition_node E>
-inline constexpr bool has_memory_query_v = std::remove_cvref_t<E>::has_memory_query;
+inline constexpr bool has_memory_query_v = borg::detail::unqualified_t<E>::has_memory_query;
 
 /// The value type a condition computes.
 template <condition_node E>
-using value_type_of_t = typename std::remove_cvref_t<E>::value_type;
+using value_type_of_t = typename borg::detail::unqualified_t<E>::value_type;
 
 /// A condition whose value is true or false: what a precondition,
 /// postcondition or exception must be.

@@ -17,7 +17,7 @@ namespace borg::expr {
 
 template <class Query, class E>
 constexpr void check_memory_query() noexcept {
-    static_assert(std::is_same_v<value_type_of_t<E>, bool>,
+    static_assert(__is_same(value_type_of_t<E>, bool),
                   "borg condition: m.isnow(...) and m.wasever(...) need a bool condition inside");
     static_assert(reads_memory_v<E>,
                   "borg condition: m.isnow(...) / m.wasever(...) around something that reads no "

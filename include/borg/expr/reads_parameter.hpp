@@ -23,6 +23,6 @@ struct reads_parameter<wasever_query<E>> : reads_parameter<E> {};
 
 /// True when `self.<parameter>` appears in E.
 template <class E>
-inline constexpr bool reads_parameter_v = reads_parameter<std::remove_cvref_t<E>>::value;
+inline constexpr bool reads_parameter_v = reads_parameter<borg::detail::unqualified_t<E>>::value;
 
 }  // namespace borg::expr

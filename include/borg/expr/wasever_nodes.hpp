@@ -34,7 +34,7 @@ struct wasever_nodes<wasever_query<E>> {
     using type = type_list<wasever_query<E>>;
 };
 template <class E>
-using wasever_nodes_t = typename wasever_nodes<std::remove_cvref_t<E>>::type;
+using wasever_nodes_t = typename wasever_nodes<borg::detail::unqualified_t<E>>::type;
 
 namespace detail {
 // The nodes of one expression; for_each_wasever below descends only into
