@@ -87,7 +87,7 @@ template <class I>
 struct implementation_state {
     using declaration = I;
     // An aggregate, without a constructor of its own to compile per
-    // implementation: build_state builds it with `{}`, member by member,
+    // implementation: implementation_storage::build makes it with `{}`, member by member,
     // rather than value-initializing it (which would first zero all of its
     // bytes, the whole subtree of instances below it, at every start).
     typename I::type implementation{};
@@ -174,15 +174,11 @@ using child_slot_t = child_slot<K, child_instance_t<I, K>>;
 template <class B, std::size_t K>
 inline constexpr const auto& exception_v = boost::hana::at_c<K>(B::exceptions);
 
-/// What `condition` is evaluated on, given the environment Env of an
-/// instance: its memory part alone when it reads neither a parameter nor a
-/// child, so that all behaviors with the same condition share its code;
-/// else Env. The tick evaluates `c.holds(static_cast<condition_env_t<Env,
-/// C>>(env))`: a cast to a base, not a function, so that nothing is
-/// compiled per behavior and condition to choose.
 namespace detail {
+/// condition_env_t's answer: one class per answer, not a std::conditional_t
+/// per behavior and condition.
 template <bool MemoryAlone>
-struct condition_env_of {  // (one class per answer, not std::conditional_t per behavior and condition)
+struct condition_env_of {
     template <class Env>
     using type = const memory_environment<typename Env::memory_type>&;
 };
@@ -192,6 +188,14 @@ struct condition_env_of<false> {
     using type = const Env&;
 };
 }  // namespace detail
+
+/// What `condition` is evaluated on, given the environment Env of an
+/// instance: its memory part alone when it reads neither a parameter nor a
+/// child, so that all behaviors with the same condition share its code;
+/// else Env (an instance_environment: its memory_type is the Memory). The
+/// tick evaluates `c.holds(static_cast<condition_env_t<Env, C>>(env))`: a
+/// cast to a base, not a function, so that nothing is compiled per behavior
+/// and condition to choose.
 template <class Env, class Condition>
 using condition_env_t = typename detail::condition_env_of<
     !expr::reads_parameter_v<typename detail::unqualified_t<Condition>::expression_type> &&
@@ -199,7 +203,6 @@ using condition_env_t = typename detail::condition_env_of<
 
 template <class Behavior>
 class behavior_instance : public instance_core {
-
     // A parent starts, stops and names its children through the rare paths
     // of instance_core directly, with the child's steps.
     template <class>
