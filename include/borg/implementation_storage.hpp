@@ -13,7 +13,7 @@
 //   detail::implementation_storage<Trivial, S0, S1> s;   // room for an S0 or an S1
 //   s.build<1>();       // an S1, value-initialized member by member (none was alive)
 //   s.at<1>();          // the S1 alive
-//   s.destroy<1>();     // destroys it
+//   s.destroy();        // destroys it (only when Trivial is false: else there is nothing to run)
 #pragma once
 
 #include <algorithm>

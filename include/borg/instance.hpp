@@ -464,19 +464,11 @@ private:
     /// f(state) for the running implementation's state, if one runs.
     template <class F>
     void with_implementation(F&& f) {
-        if constexpr (implementation_count == 1) {
-            if (alive_) f(state_.template at<0>());
-        } else {
-            visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
-        }
+        visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
     }
     template <class F>
     void with_implementation(F&& f) const {
-        if constexpr (implementation_count == 1) {
-            if (alive_) f(state_.template at<0>());
-        } else {
-            visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
-        }
+        visit_implementation(*this, f, std::make_index_sequence<implementation_count>{});
     }
     template <class Self, class F, std::size_t... K>
     static void visit_implementation(Self& self, F& f, std::index_sequence<K...>) {

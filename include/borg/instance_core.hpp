@@ -196,7 +196,7 @@ protected:
             report(rt, trace_event::selection_refused, "the selector chose no implementation");
             return;
         }
-        if (alive_) free_state(b);  // (a run always frees its state as it ends)
+        // no state is alive here: every run frees its state as it ends (end_run)
         begin_attempt(choice, rt.now(), b.steps->timeout);
         b.steps->emplace(*this, rt);
         alive_ = true;
