@@ -15,7 +15,7 @@
 #include "borg/expr/wasever_nodes.hpp"
 #include "borg/fixed_string.hpp"
 #include "borg/type_list.hpp"
-#include "borg/unqualified.hpp"
+#include "borg/detail/unqualified.hpp"
 
 namespace borg {
 

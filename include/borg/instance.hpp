@@ -5,7 +5,7 @@
 // parameters, its failure reasons and the state of its running
 // implementation, i.e. the user's implementation object and the instances
 // of its children. The implementations of one behavior share storage
-// (borg/implementation_storage.hpp): only one runs at a time.
+// (borg/detail/implementation_storage.hpp): only one runs at a time.
 //
 // The tick of a running instance (see README "The tick"):
 //   1. postcondition true -> finished: running children are stopped, the
@@ -28,17 +28,17 @@
 #include <boost/hana/at.hpp>
 #include <boost/hana/length.hpp>
 
-#include "borg/child_slots.hpp"
+#include "borg/detail/child_slots.hpp"
 #include "borg/attributes.hpp"
 #include "borg/expr/reads_parameter.hpp"
 #include "borg/graph.hpp"
-#include "borg/implementation_hooks.hpp"
-#include "borg/implementation_storage.hpp"
-#include "borg/instance_core.hpp"
+#include "borg/detail/implementation_hooks.hpp"
+#include "borg/detail/implementation_storage.hpp"
+#include "borg/detail/instance_core.hpp"
 #include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
 #include "borg/trace.hpp"
-#include "borg/unqualified.hpp"
+#include "borg/detail/unqualified.hpp"
 
 namespace borg {
 
@@ -247,7 +247,7 @@ public:
     constexpr void restart_clock(seconds at) noexcept { start_clock(at, Behavior::timeout); }
 
     // The rare paths are instance_core's, shared by all behaviors (see
-    // borg/instance_core.hpp); these only hand it B's steps and selector.
+    // borg/detail/instance_core.hpp); these only hand it B's steps and selector.
 
     /// Chooses an implementation with B's selector and runs it.
     template <class RT>
@@ -512,7 +512,7 @@ private:
 
     params_type params_{};
     reasons_type reasons_{};
-    storage_type state_;  // the running implementation's state (see borg/implementation_storage.hpp)
+    storage_type state_;  // the running implementation's state (see borg/detail/implementation_storage.hpp)
 };
 
 }  // namespace borg

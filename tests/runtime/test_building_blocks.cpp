@@ -7,9 +7,9 @@
 #include <type_traits>
 #include <utility>
 
-#include <borg/child_slots.hpp>
-#include <borg/implementation_hooks.hpp>
-#include <borg/implementation_storage.hpp>
+#include <borg/detail/child_slots.hpp>
+#include <borg/detail/implementation_hooks.hpp>
+#include <borg/detail/implementation_storage.hpp>
 #include <borg/type_list.hpp>
 
 namespace {

@@ -126,7 +126,7 @@ TEST_CASE("writing a NaN into a float key is refused: the old value stays") {
 }
 
 // A run's deadline is the last moment within its timeout, computed at the
-// start (borg/time_bound.hpp), so that the tick tests it with one
+// start (borg/detail/time_bound.hpp), so that the tick tests it with one
 // comparison. That must be the documented test, now - start <= timeout in
 // double arithmetic, for every now: checked around the boundary and at the
 // edges.

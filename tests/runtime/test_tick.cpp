@@ -225,7 +225,7 @@ TEST_CASE("a postcondition of False never finishes") {
 }
 
 TEST_CASE("the timeout at its boundary: failed exactly when now - start > timeout, in double arithmetic") {
-    // The deadline is computed at the start (borg/time_bound.hpp); it must
+    // The deadline is computed at the start (borg/detail/time_bound.hpp); it must
     // agree with the subtraction for starts where rounding matters.
     for (const double start : {0.1, 0.3, 1.0 / 3.0, 7.7, 1e6 + 0.1}) {
         rtt::reset();

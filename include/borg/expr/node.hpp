@@ -16,7 +16,7 @@
 #include "borg/attributes.hpp"
 #include "borg/expr/value.hpp"
 #include "borg/type_list.hpp"
-#include "borg/unqualified.hpp"
+#include "borg/detail/unqualified.hpp"
 
 namespace borg::expr {
 

@@ -1,4 +1,4 @@
-// borg/implementation_hooks.hpp - whether an implementation type may have
+// borg/detail/implementation_hooks.hpp - whether an implementation type may have
 // update, on_start or on_stop, asked without instantiating anything.
 //
 // The executive calls ctx-taking hooks only where the type has them; to ask

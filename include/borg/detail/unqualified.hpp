@@ -1,4 +1,4 @@
-// borg/unqualified.hpp - T without const, volatile or reference, for borg's
+// borg/detail/unqualified.hpp - T without const, volatile or reference, for borg's
 // compile-time machinery.
 //
 // What std::remove_cvref_t does, as one borg class per type: libstdc++'s

@@ -1,4 +1,4 @@
-// borg/implementation_storage.hpp - the bytes a behavior instance keeps its
+// borg/detail/implementation_storage.hpp - the bytes a behavior instance keeps its
 // running implementation in.
 //
 // The implementations of a behavior share one piece of storage, the size of
@@ -94,12 +94,23 @@ private:
     }
 };
 
-/// Whether T, a class, is trivially destructible: the compilers'
-/// __has_trivial_destructor rather than std::is_trivially_destructible_v,
-/// which instantiates classes of the standard library for each T (a graph
-/// has thousands). The builtin does not instantiate T itself: sizeof does.
+/// Whether T, a class, is trivially destructible: a compiler builtin rather
+/// than std::is_trivially_destructible_v, which instantiates classes of the
+/// standard library for each T (a graph has thousands). Clang has
+/// __is_trivially_destructible (and deprecates __has_trivial_destructor from
+/// clang 15 on); GCC before 14 has only __has_trivial_destructor. Neither
+/// instantiates T itself: sizeof does.
+#if defined(__has_builtin)
+#if __has_builtin(__is_trivially_destructible)
+#define BORG_DETAIL_TRIVIALLY_DESTRUCTIBLE(T) __is_trivially_destructible(T)
+#endif
+#endif
+#ifndef BORG_DETAIL_TRIVIALLY_DESTRUCTIBLE
+#define BORG_DETAIL_TRIVIALLY_DESTRUCTIBLE(T) __has_trivial_destructor(T)
+#endif
 template <class T>
-inline constexpr bool trivially_destructible_class_v = sizeof(T) != 0 && __has_trivial_destructor(T);
+inline constexpr bool trivially_destructible_class_v = sizeof(T) != 0 && BORG_DETAIL_TRIVIALLY_DESTRUCTIBLE(T);
+#undef BORG_DETAIL_TRIVIALLY_DESTRUCTIBLE
 
 /// The storage for the states of implementations Is.
 template <template <class> class State, class Is>

@@ -1,4 +1,4 @@
-// borg/child_slots.hpp - the instances of an implementation's children, side by side.
+// borg/detail/child_slots.hpp - the instances of an implementation's children, side by side.
 //
 // A flat aggregate with one base per child: child_at<K>(slots) finds the
 // K-th by deduction and slots.apply(f) calls f(child0, child1, ...). It is

@@ -1,4 +1,4 @@
-// borg/instance_core.hpp - what every behavior instance holds, whatever its
+// borg/detail/instance_core.hpp - what every behavior instance holds, whatever its
 // behavior: status, flags, start time, name, and the bookkeeping of a start,
 // a stop and a finish.
 //
@@ -25,7 +25,7 @@
 #include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
 #include "borg/time.hpp"
-#include "borg/time_bound.hpp"
+#include "borg/detail/time_bound.hpp"
 #include "borg/trace.hpp"
 
 namespace borg {
@@ -145,7 +145,7 @@ protected:
     /// The run's clock starts at `at`: it times out once now - at > timeout.
     constexpr void start_clock(seconds at, seconds timeout) noexcept {
         started_at_ = at;
-        // now > deadline_ exactly when now - at > timeout (borg/time_bound.hpp);
+        // now > deadline_ exactly when now - at > timeout (borg/detail/time_bound.hpp);
         // from -inf every time but -inf is later than the timeout
         deadline_ = timeout == no_timeout ? std::numeric_limits<double>::quiet_NaN()
                     : at == never         ? never
@@ -269,7 +269,7 @@ protected:
     bool stop_on_exception_ = false;
     std::uint8_t implementation_ = no_implementation;
     std::uint8_t retries_left_ = 0;
-    bool alive_ = false;  // the state of implementation_ is built (see borg/implementation_storage.hpp)
+    bool alive_ = false;  // the state of implementation_ is built (see borg/detail/implementation_storage.hpp)
     seconds deadline_ = std::numeric_limits<double>::quiet_NaN();  // NaN: no timeout to come
     std::uint32_t id_ = 0;
     std::uint64_t tried_ = 0;  // implementations tried in this start (bit i)

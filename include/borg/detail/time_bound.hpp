@@ -1,4 +1,4 @@
-// borg/time_bound.hpp - "within a span of a time stamp" as one comparison.
+// borg/detail/time_bound.hpp - "within a span of a time stamp" as one comparison.
 //
 // A timeout (now - start > timeout) compares a difference of times with a
 // span. The start is set once and tested at every tick, so borg computes,
