@@ -100,6 +100,7 @@ session the_session;  // static storage: nothing on the heap
 
 int main() {
 #ifdef BORG_COUNT_ALLOCATIONS
+    expect(borg_test::counting_works(), "the allocation counter counts");
     const std::size_t before = borg_test::allocations();
 #endif
     the_session.run(2000);  // 200 s of SIPs: XPOS wraps at 32.768 m

@@ -17,10 +17,7 @@
 
 #ifdef BORG_COUNT_ALLOCATIONS
 TEST_CASE("the counting allocator counts") {
-    const std::size_t before = borg_test::allocations();
-    delete new int(1);
-    std::free(std::malloc(8));
-    CHECK(borg_test::allocations() == before + 2);
+    CHECK(borg_test::counting_works());
 }
 #endif
 

@@ -104,6 +104,7 @@ int main() {
     server = &the_server;
     channel = &the_link;
 #ifdef BORG_COUNT_ALLOCATIONS
+    expect(borg_test::counting_works(), "the allocation counter counts");
     const std::size_t before = borg_test::allocations();
 #endif
     expect(sim::parse_world(world_text, world).ok(), "the world text parses again");

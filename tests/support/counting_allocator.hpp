@@ -3,7 +3,8 @@
 // -Wl,--wrap=malloc -Wl,--wrap=calloc -Wl,--wrap=realloc (see
 // borg_count_allocations() in tests/CMakeLists.txt). Include it in exactly
 // one file of a test program; read borg_test::allocations() (other files
-// include allocation_count.hpp).
+// include allocation_count.hpp). A program that relies on the count checks
+// first that borg_test::counting_works().
 #pragma once
 
 #include <cstddef>
@@ -48,3 +49,22 @@ void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 #if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
 #endif
+
+namespace borg_test {
+
+/// The counter's self-check: one new-expression and one malloc, each kept
+/// from the optimizer by keep_allocation(), count exactly two allocations.
+/// False means the program was not linked as borg_count_allocations() links
+/// it (no --wrap, or operator new not replaced), in any build type.
+inline bool counting_works() noexcept {
+    const std::size_t before = allocations();
+    int* n = new int(1);
+    keep_allocation(n);
+    delete n;
+    void* m = std::malloc(8);
+    keep_allocation(m);
+    std::free(m);
+    return allocations() == before + 2;
+}
+
+}  // namespace borg_test
