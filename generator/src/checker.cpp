@@ -490,34 +490,6 @@ private:
     }
 };
 
-void check_names(const config& cfg, diagnostics& diag) {
-    std::map<std::string, std::string> taken{
-        {"keys", "the namespace of memory key declarations"},
-        {"mem", "the namespace of memory keys as conditions"},
-        {"memory_schema", "the memory schema"},
-        {"all_behaviors", "the behavior catalog type"},
-        {"ab", "the behavior catalog"},
-        {"behavior_list", "the list of behaviors"},
-        {"enumeration_list", "the list of enumerations"},
-    };
-    auto claim = [&](const std::string& name, const std::string& what, position where) {
-        auto [it, inserted] = taken.emplace(name, what);
-        if (!inserted) diag.error(where, "the C++ name '" + name + "' of " + what + " clashes with " + it->second);
-        return inserted;
-    };
-    // A name that clashes is reported once: the names made from it (x_params,
-    // x_declaration) are claimed only when it is free.
-    for (auto& e : cfg.enumerations) claim(e.name, "enumeration '" + e.name + "'", e.where);
-    for (auto& b : cfg.behaviors) {
-        if (claim(b.name, "behavior '" + b.name + "'", b.where))
-            claim(b.name + "_params", "the parameters of behavior '" + b.name + "'", b.where);
-        for (auto& i : b.implementations) {
-            if (claim(i.name, "implementation '" + i.name + "' of behavior '" + b.name + "'", i.where))
-                claim(i.name + "_declaration", "the declaration of implementation '" + i.name + "'", i.where);
-        }
-    }
-}
-
 void check_children(config& cfg, diagnostics& diag) {
     std::vector<std::string> behavior_names;
     for (auto& b : cfg.behaviors) behavior_names.push_back(b.name);
@@ -594,8 +566,8 @@ void check_containment(const config& cfg, diagnostics& diag) {
 
 }  // namespace
 
-void check_config(config& cfg, diagnostics& diag) {
-    check_names(cfg, diag);
+void check_config(config& cfg, diagnostics& diag, const std::string& namespace_name) {
+    check_generated_names(cfg, namespace_name, diag);
     check_children(cfg, diag);
     check_containment(cfg, diag);
     for (auto& b : cfg.behaviors) {

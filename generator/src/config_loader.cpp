@@ -333,21 +333,33 @@ private:
         }
     }
 
-    void reserved_as_behavior(const toml::table& t, const char* name, const char* meaning) {
+    static bool is_behavior_key(std::string_view k) {
+        return k == "postcondition" || k == "exception" || k == "exceptions" || k == "implementations" ||
+               k == "params" || k == "timeout";
+    }
+
+    /// A reserved table written as a behavior ([memory] with a postcondition):
+    /// true, with one error, if a key of a behavior holds what no entry of the
+    /// table can (`is_entry`); then the table's keys of a behavior are not
+    /// read as entries. Otherwise they are entries like any other: a memory
+    /// key `timeout = "float"`, an enumeration `params = ["a", "b"]`.
+    template <class IsEntry>
+    bool reserved_as_behavior(const toml::table& t, const char* name, const char* meaning, IsEntry is_entry) {
         for (const char* k : {"postcondition", "exception", "exceptions", "implementations", "params", "timeout"}) {
-            if (auto* n = t.get(k)) {
+            if (auto* n = t.get(k); n && !is_entry(*n)) {
                 error(pos_of(*n), std::string("'") + name + "' is a reserved table (" + meaning +
                                       "); a behavior cannot be named '" + name + "'");
-                return;
+                return true;
             }
         }
+        return false;
     }
 
     // ------------------------------------------------------------ [borg]
     void load_borg(toml::node& n) {
         auto* t = n.as_table();
         if (!t) return error(pos_of(n), "'borg' must be a table of options: [borg]");
-        reserved_as_behavior(*t, "borg", "options of the generator");
+        reserved_as_behavior(*t, "borg", "options of the generator", [](const toml::node&) { return false; });
         check_keys(*t, keys_of({"string_capacity", "postcondition", "exception", "exceptions", "implementations", "params", "timeout"}), "[borg] (the options are: string_capacity)");
         if (auto* c = t->get("string_capacity")) {
             auto* i = c->as_integer();
@@ -362,7 +374,9 @@ private:
     void load_types(toml::node& n) {
         auto* t = n.as_table();
         if (!t) return error(pos_of(n), "'types' must be a table of enumerations: [types]");
-        reserved_as_behavior(*t, "types", "the enumerations");
+        // An enumeration is a list; a condition or a timeout is not.
+        const bool behavior_like =
+            reserved_as_behavior(*t, "types", "the enumerations", [](const toml::node& v) { return v.is_array(); });
         std::vector<std::pair<const toml::key*, toml::node*>> entries;
         for (auto&& [k, v] : *t) entries.emplace_back(&k, &v);
         std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
@@ -370,7 +384,7 @@ private:
         });
         for (auto& [kp, vp] : entries) {
             const std::string name(kp->str());
-            if (name == "postcondition" || name == "exception" || name == "exceptions" || name == "implementations" || name == "params" || name == "timeout") continue;
+            if (behavior_like && is_behavior_key(name)) continue;
             const position where = pos_of(*kp);
             if (const std::string p = identifier_problem(name); !p.empty()) {
                 error(where, "enumeration name '" + name + "' is " + p);
@@ -401,6 +415,11 @@ private:
                 const std::string cpp = cpp_member_name(member);
                 if (member.empty()) {
                     error(pos_of(m), "empty member name in enumeration '" + name + "'");
+                    continue;
+                }
+                if (const std::string p = member_name_problem(cpp); !p.empty()) {
+                    error(pos_of(m), "member '" + member + "' of enumeration '" + name + "' becomes the C++ name '" +
+                                         cpp + "', which is " + p);
                     continue;
                 }
                 if (std::find(e.members.begin(), e.members.end(), member) != e.members.end()) {
@@ -500,15 +519,24 @@ private:
     void load_memory_table(toml::node& n) {
         auto* t = n.as_table();
         if (!t) return error(pos_of(n), "'memory' must be a table of memory keys: [memory]");
-        reserved_as_behavior(*t, "memory", "the memory schema");
+        // A key is declared by a type name or a table; a condition is not a
+        // name (or is True or False), a timeout or a list of them is no table.
+        const bool behavior_like = reserved_as_behavior(*t, "memory", "the memory schema", [](const toml::node& v) {
+            if (auto* s = v.as_string()) return is_identifier(s->get()) && !is_condition_word(s->get());
+            return v.is_table();
+        });
         if (auto* f = t->get("freshness")) {
-            if (!f->is_number() || !(f->value_or(0.0) > 0) || !std::isfinite(f->value_or(0.0)))
+            if (f->is_string() || f->is_table())
+                error(pos_of(*f), "'freshness' in [memory] is the default freshness of the keys, a number of "
+                                  "seconds (freshness = 5.0); a memory key cannot be named 'freshness', a member "
+                                  "of every memory key's struct");
+            else if (!f->is_number() || !(f->value_or(0.0) > 0) || !std::isfinite(f->value_or(0.0)))
                 error(pos_of(*f), "freshness must be a positive number of seconds");
             else
                 cfg_.default_freshness = f->value_or(5.0);
         }
         std::vector<memory_key> keys;
-        load_memory_keys(*t, "", keys);
+        load_memory_keys(*t, "", keys, behavior_like);
         std::sort(keys.begin(), keys.end(), [](const memory_key& a, const memory_key& b) {
             return a.where.line != b.where.line ? a.where.line < b.where.line : a.where.column < b.where.column;
         });
@@ -530,12 +558,14 @@ private:
         }
     }
 
-    /// { type = "bool", ... }, not a table of nested keys. A key other than
-    /// the declaration's options makes it nested keys only if its value can
+    /// { type = "bool", ... }, not a table of nested keys. A declaration is
+    /// an inline table: dotted keys (robot.type = "int") and [memory.robot]
+    /// make tables of keys, whatever their names. A key other than the
+    /// declaration's options makes it nested keys only if its value can
     /// declare a key (a type name or a table): { type = "bool", fresh = 1 }
     /// is a declaration with a misspelt option, reported by check_keys.
     static bool is_declaration_table(const toml::table& t) {
-        if (!t.get("type") || !t.get("type")->is_string()) return false;
+        if (!t.is_inline() || !t.get("type") || !t.get("type")->is_string()) return false;
         for (auto&& [k, v] : t)
             if (k.str() != "type" && k.str() != "freshness" && k.str() != "capacity" && k.str() != "description" &&
                 (v.is_string() || v.is_table()))
@@ -547,10 +577,11 @@ private:
     /// does not limit how deep they go, the recursion here does.
     static constexpr int max_key_parts = 100;
 
-    void load_memory_keys(toml::table& t, const std::string& prefix, std::vector<memory_key>& out, int parts = 1) {
+    void load_memory_keys(toml::table& t, const std::string& prefix, std::vector<memory_key>& out,
+                          bool behavior_like, int parts = 1) {
         for (auto&& [k, v] : t) {
             const std::string part(k.str());
-            if (prefix.empty() && (part == "freshness" || part == "postcondition" || part == "exception" || part == "exceptions" || part == "implementations" || part == "params" || part == "timeout")) continue;
+            if (prefix.empty() && (part == "freshness" || (behavior_like && is_behavior_key(part)))) continue;
             const std::string name = prefix.empty() ? part : prefix + "." + part;
             auto* sub = v.as_table();
             if (sub && !is_declaration_table(*sub)) {
@@ -563,10 +594,19 @@ private:
                                          " has more than " + std::to_string(max_key_parts) + " parts");
                     continue;
                 }
-                load_memory_keys(*sub, name, out, parts + 1);
+                load_memory_keys(*sub, name, out, false, parts + 1);
                 continue;
             }
             const position where = pos_of(k);
+            const bool names_a_type = v.is_table() || (v.is_string() && is_identifier(v.as_string()->get()));
+            if (!prefix.empty() && !t.is_inline() && !names_a_type &&
+                (part == "freshness" || part == "capacity" || part == "description")) {
+                // [memory.robot] with type = "int" and freshness = 0.5 under it.
+                error(pos_of(v), "'" + name + "' is read as a memory key: under [memory." + prefix +
+                                     "] or a dotted key, each name is a key; a key's options go in an inline "
+                                     "table, " + prefix + " = { type = \"...\", " + part + " = ... }");
+                continue;
+            }
             if (!check_key_name(name, where)) continue;
             const toml::table* decl = nullptr;
             auto type = parse_declared_type(v, &decl);

@@ -1,5 +1,9 @@
 #include <charconv>
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <string_view>
+#include <vector>
 
 #include "checker.hpp"
 #include "emit.hpp"
@@ -8,9 +12,61 @@ namespace borg::gen {
 
 namespace {
 
-std::string cpp_string(const std::string& s) {
+/// The length of the valid UTF-8 sequence at s[i], or 0 if it is not one
+/// (a stray continuation byte, an overlong form, a surrogate, past U+10FFFF).
+std::size_t utf8_length(std::string_view s, std::size_t i, std::uint32_t& code_point) {
+    const auto byte = [&](std::size_t k) { return static_cast<unsigned char>(s[k]); };
+    const unsigned char lead = byte(i);
+    std::size_t n = 0;
+    std::uint32_t min = 0;
+    if (lead >= 0xC2 && lead <= 0xDF) n = 2, min = 0x80, code_point = lead & 0x1Fu;
+    else if (lead >= 0xE0 && lead <= 0xEF) n = 3, min = 0x800, code_point = lead & 0x0Fu;
+    else if (lead >= 0xF0 && lead <= 0xF4) n = 4, min = 0x10000, code_point = lead & 0x07u;
+    else return 0;
+    if (i + n > s.size()) return 0;
+    for (std::size_t k = 1; k != n; ++k) {
+        if ((byte(i + k) & 0xC0) != 0x80) return 0;
+        code_point = (code_point << 6) | (byte(i + k) & 0x3Fu);
+    }
+    if (code_point < min || code_point > 0x10FFFF || (code_point >= 0xD800 && code_point <= 0xDFFF)) return 0;
+    return n;
+}
+
+/// The Unicode controls of text direction, which g++ warns about
+/// (-Wbidi-chars) in comments and string literals alike.
+bool is_bidi_control(std::uint32_t cp) {
+    return cp == 0x061C || cp == 0x200E || cp == 0x200F || (cp >= 0x202A && cp <= 0x202E) ||
+           (cp >= 0x2066 && cp <= 0x2069);
+}
+
+void append_octal(std::string& out, unsigned char c) {
+    out += '\\';
+    out += static_cast<char>('0' + ((c >> 6) & 7));
+    out += static_cast<char>('0' + ((c >> 3) & 7));
+    out += static_cast<char>('0' + (c & 7));
+}
+
+/// `s` as a C++ string literal with the same bytes: quotes, backslashes and
+/// control characters escaped, '?' too (no trigraph), valid UTF-8 as it is
+/// except the direction controls, and bytes that are not UTF-8 as octal
+/// escapes (the compilers warn about them written raw).
+std::string cpp_string(std::string_view s) {
     std::string out = "\"";
-    for (unsigned char c : s) {
+    for (std::size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if (c >= 0x80) {
+            std::uint32_t cp = 0;
+            const std::size_t n = utf8_length(s, i, cp);
+            if (n == 0 || is_bidi_control(cp)) {
+                for (std::size_t k = 0; k != (n == 0 ? 1 : n); ++k) append_octal(out, static_cast<unsigned char>(s[i + k]));
+                i += n == 0 ? 1 : n;
+            } else {
+                out.append(s.substr(i, n));
+                i += n;
+            }
+            continue;
+        }
+        ++i;
         if (c == '"' || c == '\\') {
             out += '\\';
             out += static_cast<char>(c);
@@ -18,10 +74,10 @@ std::string cpp_string(const std::string& s) {
             out += "\\n";
         } else if (c == '\t') {
             out += "\\t";
+        } else if (c == '\r') {
+            out += "\\r";
         } else if (c < 0x20 || c == 0x7f) {
-            const char digits[] = {'\\', static_cast<char>('0' + ((c >> 6) & 7)), static_cast<char>('0' + ((c >> 3) & 7)),
-                                   static_cast<char>('0' + (c & 7)), 0};
-            out += digits;
+            append_octal(out, c);
         } else if (c == '?') {
             out += "\\?";  // no trigraphs
         } else {
@@ -29,6 +85,72 @@ std::string cpp_string(const std::string& s) {
         }
     }
     return out + "\"";
+}
+
+/// `s` as a std::string_view: the literal alone converts to one, but stops
+/// at a NUL, so text holding one gives its length.
+std::string string_view_literal(std::string_view s) {
+    if (s.find('\0') == std::string_view::npos) return cpp_string(s);
+    return "std::string_view{" + cpp_string(s) + ", " + std::to_string(s.size()) + "}";
+}
+
+/// One line of free text (no line breaks in it) as it can stand in a `//`
+/// comment: control characters become spaces, a direction control or a byte
+/// that is not UTF-8 is named (<U+202E>, <0xFF>), a trigraph is broken
+/// (?\?/), and a line that would end in a backslash, which would continue
+/// the comment onto the next line, is quoted.
+std::string comment_text(std::string_view s) {
+    std::string out;
+    for (std::size_t i = 0; i < s.size();) {
+        const auto c = static_cast<unsigned char>(s[i]);
+        if (c >= 0x80) {
+            std::uint32_t cp = 0;
+            const std::size_t n = utf8_length(s, i, cp);
+            char name[16];
+            if (n == 0) {
+                std::snprintf(name, sizeof name, "<0x%02X>", static_cast<unsigned>(c));
+                out += name;
+                ++i;
+            } else if (is_bidi_control(cp)) {
+                std::snprintf(name, sizeof name, "<U+%04X>", static_cast<unsigned>(cp));
+                out += name;
+                i += n;
+            } else {
+                out.append(s.substr(i, n));
+                i += n;
+            }
+            continue;
+        }
+        ++i;
+        if (c < 0x20 || c == 0x7f) out += ' ';
+        else if (c == '?' && !out.empty() && out.back() == '?' && i < s.size() &&
+                 std::string_view("=/'()!<>-").find(s[i]) != std::string_view::npos)
+            out += "\\?";
+        else out += static_cast<char>(c);
+    }
+    while (!out.empty() && out.back() == ' ') out.pop_back();
+    if (!out.empty() && out.back() == '\\') out = "\"" + out + "\"";
+    return out;
+}
+
+/// Free text of several lines (a description) as `///` comment lines: one
+/// per line of the text, whatever ends it (\n, \r\n or a lone \r), without
+/// the empty lines at its start and end.
+std::string comment_lines(std::string_view text) {
+    std::vector<std::string> lines;
+    std::size_t begin = 0;
+    while (begin <= text.size()) {
+        std::size_t end = text.find_first_of("\r\n", begin);
+        if (end == std::string_view::npos) end = text.size();
+        lines.push_back(comment_text(text.substr(begin, end - begin)));
+        begin = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
+    }
+    while (!lines.empty() && lines.back().empty()) lines.pop_back();
+    std::size_t first = 0;
+    while (first < lines.size() && lines[first].empty()) ++first;
+    std::string out;
+    for (std::size_t i = first; i < lines.size(); ++i) out += lines[i].empty() ? "///\n" : "/// " + lines[i] + "\n";
+    return out;
 }
 
 std::string float_literal(double v) {
@@ -51,7 +173,7 @@ public:
     std::string run() {
         std::string names;
         for (std::size_t i = 0; i != o_.config_names.size(); ++i)
-            names += (i ? (i + 1 == o_.config_names.size() ? " and " : ", ") : "") + o_.config_names[i];
+            names += (i ? (i + 1 == o_.config_names.size() ? " and " : ", ") : "") + comment_text(o_.config_names[i]);
         out_ += "// Generated by borg-gen from " + names + ". Do not edit: change " + names + " and build again.\n";
         out_ += "#pragma once\n\n#include <borg/generated.hpp>\n\n";
         enumerations();
@@ -113,7 +235,7 @@ private:
             out_ += "template <>\nstruct enumeration_traits<" + ns_ + "::" + e.name + "> {\n";
             out_ += "    static constexpr std::string_view name = " + cpp_string(e.name) + ";\n";
             out_ += "    static constexpr std::array<std::string_view, " + std::to_string(e.members.size()) + "> names{";
-            for (std::size_t i = 0; i != e.members.size(); ++i) out_ += (i ? ", " : "") + cpp_string(e.members[i]);
+            for (std::size_t i = 0; i != e.members.size(); ++i) out_ += (i ? ", " : "") + string_view_literal(e.members[i]);
             out_ += "};\n};\n\n";
         }
         out_ += "}  // namespace borg\n\n";
@@ -139,6 +261,27 @@ private:
         for (auto& k : cfg_.memory)
             out_ += "inline constexpr borg::expr::memory_key<" + ns_ + "::keys::" + k.cpp_name + "> " + k.cpp_name + "{};\n";
         out_ += "\n}  // namespace mem\n\n";
+        children();
+    }
+
+    /// The children of each implementation that declares some, as values:
+    /// children::<implementation>::<child> is borg::child<"<child>">.
+    void children() {
+        bool any = false;
+        for (auto& b : cfg_.behaviors)
+            for (auto& i : b.implementations) any = any || !i.children.empty();
+        if (!any) return;
+        out_ += "/// The children of the implementations: ctx.child(children::<implementation>::<child>),\n"
+                "/// and in conditions children::<implementation>::<child>.finished().\nnamespace children {\n\n";
+        for (auto& b : cfg_.behaviors)
+            for (auto& i : b.implementations) {
+                if (i.children.empty()) continue;
+                out_ += "namespace " + i.name + " {\n";
+                for (auto& c : i.children)
+                    out_ += "inline constexpr borg::expr::child_ref<" + cpp_string(c.name) + "> " + c.name + "{};\n";
+                out_ += "}  // namespace " + i.name + "\n\n";
+            }
+        out_ += "}  // namespace children\n\n";
     }
 
     void params() {
@@ -168,7 +311,8 @@ private:
                 if (c.node_types[ui].base == base_type::enumeration)
                     return "borg::lit(" + cpp_type(c.node_types[ui]) + "::" +
                            cfg_.enumerations[static_cast<std::size_t>(c.node_types[ui].enumeration)].cpp_members[static_cast<std::size_t>(c.node_refs[ui])] + ")";
-                return "borg::lit(std::string_view{" + cpp_string(n.text) + "})";
+                return "borg::lit(std::string_view{" + cpp_string(n.text) +
+                       (n.text.find('\0') == std::string::npos ? "" : ", " + std::to_string(n.text.size())) + "})";
             case node_kind::path:
                 if (c.node_ref_kind[ui] == 0) return ns_ + "::mem::" + cfg_.memory[static_cast<std::size_t>(c.node_refs[ui])].cpp_name;
                 {
@@ -197,7 +341,7 @@ private:
     }
 
     std::string named(const condition& c, const behavior& owner, const std::string& indent) const {
-        return "borg::named_condition{" + cpp_string(c.text) + ",\n" + indent + "    " +
+        return "borg::named_condition{" + string_view_literal(c.text) + ",\n" + indent + "    " +
                expression(c, owner, c.tree.root) + ",\n" + indent + "    " + cpp_string(where(c)) + "}";
     }
 
@@ -210,7 +354,7 @@ private:
                 out_ += "/// Implementation '" + impl.name + "' of behavior '" + b.name + "'.\n";
                 out_ += "struct " + impl.name + "_declaration {\n";
                 out_ += "    static constexpr std::string_view name = " + cpp_string(impl.name) + ";\n";
-                out_ += "    static constexpr std::string_view description = " + cpp_string(impl.description) + ";\n";
+                out_ += "    static constexpr std::string_view description = " + string_view_literal(impl.description) + ";\n";
                 out_ += "    using type = " + ns_ + "::" + impl.name + ";\n";
                 out_ += "    static constexpr bool children_declared = " + std::string(impl.children_declared ? "true" : "false") + ";\n";
                 out_ += "    static constexpr auto children = boost::hana::make_tuple(";
@@ -226,10 +370,10 @@ private:
                 }
                 out_ += ");\n};\n\n";
             }
-            if (!b.description.empty()) out_ += "/// " + b.description + "\n";
+            out_ += comment_lines(b.description);
             out_ += "struct " + b.name + " {\n";
             out_ += "    static constexpr std::string_view name = " + cpp_string(b.name) + ";\n";
-            out_ += "    static constexpr std::string_view description = " + cpp_string(b.description) + ";\n";
+            out_ += "    static constexpr std::string_view description = " + string_view_literal(b.description) + ";\n";
             out_ += "    using params_type = " + ns_ + "::" + b.name + "_params;\n";
             out_ += "    using memory_schema = " + ns_ + "::memory_schema;\n";
             out_ += "    /// The parameters as conditions: self.<parameter>.\n    struct self {\n";
@@ -259,7 +403,7 @@ private:
             out_ += "    constexpr borg::behavior_spec<" + ns_ + "::" + b.name + "> " + b.name + "(" + ns_ + "::" + b.name +
                     "_params params = {}) const noexcept { return {params}; }\n";
         }
-        out_ += "};\n\ninline constexpr all_behaviors ab{};\n\n/// Every behavior of " + o_.config_names.front() +
+        out_ += "};\n\ninline constexpr all_behaviors ab{};\n\n/// Every behavior of " + comment_text(o_.config_names.front()) +
                 (o_.config_names.size() > 1 ? " and the others" : "") +
                 ", in file order.\nusing behavior_list = borg::type_list<";
         for (std::size_t i = 0; i != cfg_.behaviors.size(); ++i) out_ += (i ? ", " : "") + ns_ + "::" + cfg_.behaviors[i].name;

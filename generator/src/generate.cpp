@@ -15,6 +15,9 @@ std::string namespace_problem(const std::string& ns) {
         const std::string part = ns.substr(start, sep == std::string::npos ? std::string::npos : sep - start);
         if (!is_identifier(part)) return "'" + part + "' is not a name";
         if (is_cpp_keyword(part)) return "'" + part + "' is a C++ keyword";
+        // A namespace may be m or self, which only the conditions keep for themselves.
+        if (const std::string p = identifier_problem(part); !p.empty() && !is_condition_word(part))
+            return "'" + part + "' is " + p;
         if (sep == std::string::npos) break;
         start = sep + 2;
     }
@@ -47,7 +50,7 @@ generate_result generate(const std::vector<input_file>& files, const generate_op
         diag.error({}, "invalid --namespace '" + options.namespace_name + "': " + p);
     } else {
         load_config(sources, cfg, diag);
-        check_config(cfg, diag);
+        check_config(cfg, diag, options.namespace_name);
     }
     diag.sort();
     std::size_t shown = 0;

@@ -106,6 +106,22 @@ inline constexpr borg::expr::memory_key<::golden::keys::person_visible> person_v
 
 }  // namespace mem
 
+/// The children of the implementations: ctx.child(children::<implementation>::<child>),
+/// and in conditions children::<implementation>::<child>.finished().
+namespace children {
+
+namespace grab_object_1 {
+inline constexpr borg::expr::child_ref<"approach"> approach{};
+inline constexpr borg::expr::child_ref<"closegripper"> closegripper{};
+}  // namespace grab_object_1
+
+namespace walk_and_grab_1 {
+inline constexpr borg::expr::child_ref<"grab"> grab{};
+inline constexpr borg::expr::child_ref<"walk_to_kitchen"> walk_to_kitchen{};
+}  // namespace walk_and_grab_1
+
+}  // namespace children
+
 // Parameters of the behaviors: aggregates, so ab.goto_location({.location = ...}) works.
 
 struct goto_location_params {

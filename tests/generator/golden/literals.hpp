@@ -82,6 +82,17 @@ inline constexpr borg::expr::memory_key<::golden::keys::paint> paint{};
 
 }  // namespace mem
 
+/// The children of the implementations: ctx.child(children::<implementation>::<child>),
+/// and in conditions children::<implementation>::<child>.finished().
+namespace children {
+
+namespace parent_cpp {
+inline constexpr borg::expr::child_ref<"first"> first{};
+inline constexpr borg::expr::child_ref<"second"> second{};
+}  // namespace parent_cpp
+
+}  // namespace children
+
 // Parameters of the behaviors: aggregates, so ab.goto_location({.location = ...}) works.
 
 struct leaf_params {
