@@ -70,12 +70,12 @@ void BM_tick_walk_and_grab_borg(benchmark::State& state) {
     for (auto _ : state) {
         if (i % 4 == 0) {  // perception writes every 4 ticks (40 ms at 10 Hz would be every tick; this is harsher on latches)
             const percept p = percept_at(i);
-            m.write<robot::keys::cup_visible>(p.visible, t);
-            m.write<robot::keys::cup_distance>(p.distance, t);
-            m.write<robot::keys::cup_holding>(false, t);
-            m.write<robot::keys::emptytable>(false, t);
-            m.write<robot::keys::robot_battery>(p.battery, t);
-            m.write<robot::keys::robot_stalled>(p.stalled, t);
+            m.write(robot::mem::cup_visible, p.visible, t);
+            m.write(robot::mem::cup_distance, p.distance, t);
+            m.write(robot::mem::cup_holding, false, t);
+            m.write(robot::mem::emptytable, false, t);
+            m.write(robot::mem::robot_battery, p.battery, t);
+            m.write(robot::mem::robot_stalled, p.stalled, t);
         }
         exec.tick(t);
         t += 0.01;

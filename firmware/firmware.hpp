@@ -52,7 +52,7 @@ struct robot::goto_location_waypoints {
 /// Slows down as the cup comes close.
 struct robot::approach_object_1 {
     void update(auto& ctx) {
-        const auto d = ctx.memory().template value<robot::keys::cup_distance>();
+        const auto d = ctx.memory().value(robot::mem::cup_distance);
         ctx.body().forward_speed = d && *d > 0.05 ? static_cast<float>(*d < 0.5 ? *d : 0.5) : 0.0f;
     }
     void on_stop(auto& ctx) { ctx.body().forward_speed = 0.0f; }

@@ -43,14 +43,14 @@ robot::location to_location(std::uint8_t r) {
 /// Reads the sensor registers into memory, stamped at t.
 void perceive(executive::memory_type& m, double t) {
     const std::uint8_t cup = regs::cup_flags;
-    m.write<robot::keys::locations>(to_location(regs::location), t);
-    m.write<robot::keys::cup_visible>((cup & 1u) != 0, t);
-    m.write<robot::keys::cup_holding>((cup & 2u) != 0, t);
-    m.write<robot::keys::cup_distance>(static_cast<double>(regs::cup_distance), t);
-    m.write<robot::keys::emptytable>(regs::table_empty != 0, t);
-    m.write<robot::keys::robot_battery>(static_cast<double>(regs::battery), t);
-    m.write<robot::keys::robot_stalled>(regs::stalled != 0, t);
-    m.write<robot::keys::person_visible>(regs::person_visible != 0, t);
+    m.write(robot::mem::locations, to_location(regs::location), t);
+    m.write(robot::mem::cup_visible, (cup & 1u) != 0, t);
+    m.write(robot::mem::cup_holding, (cup & 2u) != 0, t);
+    m.write(robot::mem::cup_distance, static_cast<double>(regs::cup_distance), t);
+    m.write(robot::mem::emptytable, regs::table_empty != 0, t);
+    m.write(robot::mem::robot_battery, static_cast<double>(regs::battery), t);
+    m.write(robot::mem::robot_stalled, regs::stalled != 0, t);
+    m.write(robot::mem::person_visible, regs::person_visible != 0, t);
 }
 
 /// Writes the tick's actuator commands.

@@ -113,8 +113,8 @@ def cpp_text(n, ns):
         "template <class Memory>",
         "void perceive(Memory& m, std::uint64_t i, double t) {",
     ]
-    out += [f"    m.template write<keys::sensor_k{k}>(sensor_value(i, {k}), t);" for k in range(FLOATS)]
-    out += [f"    m.template write<keys::flag_k{k}>(flag_value(i, {k}), t);" for k in range(BOOLS)]
+    out += [f"    m.write(mem::sensor_k{k}, sensor_value(i, {k}), t);" for k in range(FLOATS)]
+    out += [f"    m.write(mem::flag_k{k}, flag_value(i, {k}), t);" for k in range(BOOLS)]
     out += [
         "}",
         "",

@@ -52,7 +52,7 @@ void BM_tick_scaling_borg(benchmark::State& state) {
     }
     const std::size_t allocs = borg_test::allocations() - allocs_before;
     int running = 0;
-    exec.for_each_instance([&](const borg::instance_info& info) { running += info.state == borg::status::running; });
+    exec.for_each_instance([&](const borg::instance_info& info) { running += info.status == borg::status::running; });
     if (running != graph::instance_count)
         state.SkipWithError(("the graph does not run all instances: " + std::to_string(running)).c_str());
     state.counters["allocs_per_tick"] = benchmark::Counter(static_cast<double>(allocs) / static_cast<double>(ticks ? ticks : 1));

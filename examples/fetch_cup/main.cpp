@@ -93,10 +93,10 @@ double wrap(double a) {
 template <class Ctx>
 std::optional<borg::sim::pose2> pose_of(Ctx& ctx) {
     const auto& m = ctx.memory();
-    const auto x = m.template value<fetch::keys::pose_x>();
-    const auto y = m.template value<fetch::keys::pose_y>();
-    const auto th = m.template value<fetch::keys::pose_th>();
-    if (!x || !y || !th || ctx.now() - m.template written_at<fetch::keys::pose_x>() > 0.5) return std::nullopt;
+    const auto x = m.value(fetch::mem::pose_x);
+    const auto y = m.value(fetch::mem::pose_y);
+    const auto th = m.value(fetch::mem::pose_th);
+    if (!x || !y || !th || ctx.now() - m.written_at(fetch::mem::pose_x) > 0.5) return std::nullopt;
     return borg::sim::pose2{*x, *y, *th};
 }
 
@@ -137,7 +137,7 @@ int room_of(vec2 p) { return p.y < 2.0 ? 0 : (p.x < 4.0 ? 1 : 2); }  // hallway,
 // A.1: drive forward (slowing down in front of an obstacle); runs until stopped.
 struct fetch::follow_me_1 {
     void update(auto& ctx) {
-        const auto front = ctx.memory().template value<fetch::keys::sonar_front>();
+        const auto front = ctx.memory().value(fetch::mem::sonar_front);
         ctx.body().act(MOVEFORWARD, front && *front < 0.6 ? 0.0 : 0.3);
     }
 };
@@ -164,7 +164,7 @@ struct fetch::goto_location_direct {
         if (!goal) return ctx.set_failed("no such location in the world");
         if (blocked) return ctx.body().set_velocity(0, 0);
         if (s.drive(ctx, *goal, 0.08)) return ctx.body().set_velocity(0, 0);
-        const auto front = ctx.memory().template value<fetch::keys::sonar_front>();
+        const auto front = ctx.memory().value(fetch::mem::sonar_front);
         if (!s.turning && s.distance > 0.4 && ((front && *front < 0.3) || wall_ahead(ctx))) {
             blocked = true;
             ctx.body().set_velocity(0, 0);
@@ -224,8 +224,8 @@ struct fetch::open_gripper_1 {
 struct fetch::approach_object_1 {
     void update(auto& ctx) {
         const auto& m = ctx.memory();
-        const auto bearing = m.template value<fetch::keys::cup_bearing>();
-        if (bearing && ctx.now() - m.template written_at<fetch::keys::cup_bearing>() <= 0.5) {
+        const auto bearing = m.value(fetch::mem::cup_bearing);
+        if (bearing && ctx.now() - m.written_at(fetch::mem::cup_bearing) <= 0.5) {
             ctx.body().set_velocity(std::fabs(*bearing) < 0.3 ? 0.06 : 0.0, std::clamp(1.5 * *bearing, -0.4, 0.4));
         } else {
             ctx.body().set_velocity(0.06, 0.0);
@@ -254,23 +254,23 @@ struct failure_watch {
 struct fetch::grab_object_1 {
     failure_watch<1> w;
     void update(auto& ctx) {
-        if (w.lasting(0, ctx.template child<"approach">().failed())) ctx.set_failed("approach failed");
+        if (w.lasting(0, ctx.child(borg::child<"approach">).failed())) ctx.set_failed("approach failed");
     }
 };
 
 struct fetch::walk_and_grab_1 {
     failure_watch<2> w;
     void update(auto& ctx) {
-        if (w.lasting(0, ctx.template child<"grab">().failed())) ctx.set_failed("grab failed");
-        if (w.lasting(1, ctx.template child<"walk_to_kitchen">().failed())) ctx.set_failed("walk_to_kitchen failed");
+        if (w.lasting(0, ctx.child(borg::child<"grab">).failed())) ctx.set_failed("grab failed");
+        if (w.lasting(1, ctx.child(borg::child<"walk_to_kitchen">).failed())) ctx.set_failed("walk_to_kitchen failed");
     }
 };
 
 struct fetch::fetch_cup_1 {
     failure_watch<2> w;
     void update(auto& ctx) {
-        if (w.lasting(0, ctx.template child<"to_table">().failed())) ctx.set_failed("to_table failed");
-        if (w.lasting(1, ctx.template child<"deliver">().failed())) ctx.set_failed("deliver failed");
+        if (w.lasting(0, ctx.child(borg::child<"to_table">).failed())) ctx.set_failed("to_table failed");
+        if (w.lasting(1, ctx.child(borg::child<"deliver">).failed())) ctx.set_failed("deliver failed");
     }
 };
 
@@ -345,22 +345,22 @@ struct sim_robot {
 template <class Memory>
 void perceive_sim(Memory& m, const sim_robot& r, const borg::sim::world& w, double t) {
     const auto& p = r.bot.true_pose();
-    m.template write<fetch::keys::pose_x>(p.x, t);
-    m.template write<fetch::keys::pose_y>(p.y, t);
-    m.template write<fetch::keys::pose_th>(wrap(p.th), t);
+    m.write(fetch::mem::pose_x, p.x, t);
+    m.write(fetch::mem::pose_y, p.y, t);
+    m.write(fetch::mem::pose_th, wrap(p.th), t);
     for (std::size_t i = 0; i != borg::enumeration_traits<fetch::location>::names.size(); ++i) {
         const auto* l = w.find_location(borg::enumeration_traits<fetch::location>::names[i]);
         if (l && std::hypot(l->position.x - p.x, l->position.y - p.y) < 0.2)
-            m.template write<fetch::keys::locations>(static_cast<fetch::location>(i), t);
+            m.write(fetch::mem::locations, static_cast<fetch::location>(i), t);
     }
     constexpr double sensor_range = 2.0;
     const int cup = w.object_index("cup");
     const auto* table = w.find_location("table");
     if (cup < 0) {  // --empty-table: nothing there
-        m.template write<fetch::keys::cup_visible>(false, t);
-        m.template write<fetch::keys::cup_holding>(false, t);
+        m.write(fetch::mem::cup_visible, false, t);
+        m.write(fetch::mem::cup_holding, false, t);
         if (table && std::hypot(table->position.x - p.x, table->position.y - p.y) < sensor_range)
-            m.template write<fetch::keys::emptytable>(true, t);
+            m.write(fetch::mem::emptytable, true, t);
         return;
     }
     const vec2 c = r.bot.object_position(static_cast<std::size_t>(cup));
@@ -368,12 +368,12 @@ void perceive_sim(Memory& m, const sim_robot& r, const borg::sim::world& w, doub
     const vec2 local = p.to_local(c);
     const double d = std::hypot(local.x, local.y);
     const bool visible = held || d < sensor_range;
-    m.template write<fetch::keys::cup_visible>(visible, t);
-    m.template write<fetch::keys::cup_holding>(held, t);
+    m.write(fetch::mem::cup_visible, visible, t);
+    m.write(fetch::mem::cup_holding, held, t);
     if (visible) {
-        m.template write<fetch::keys::cup_distance>(d, t);
-        m.template write<fetch::keys::cup_bearing>(std::atan2(local.y, local.x), t);
-        m.template write<fetch::keys::emptytable>(false, t);
+        m.write(fetch::mem::cup_distance, d, t);
+        m.write(fetch::mem::cup_bearing, std::atan2(local.y, local.x), t);
+        m.write(fetch::mem::emptytable, false, t);
     }
 }
 
@@ -381,23 +381,23 @@ void perceive_sim(Memory& m, const sim_robot& r, const borg::sim::world& w, doub
 /// start pose; the cup is held when the paddles are closed with something in the inner beam.
 template <class Memory>
 void perceive_sips(Memory& m, const borg::sim::world& w, double t) {
-    const auto x = m.template value<fetch::keys::robot_x>();
-    const auto y = m.template value<fetch::keys::robot_y>();
-    const auto th = m.template value<fetch::keys::robot_th>();
+    const auto x = m.value(fetch::mem::robot_x);
+    const auto y = m.value(fetch::mem::robot_y);
+    const auto th = m.value(fetch::mem::robot_th);
     if (!x || !y || !th) return;
     const vec2 p = w.start.to_world({*x, *y});
     const double heading = wrap(w.start.th + *th);
-    m.template write<fetch::keys::pose_x>(p.x, t);
-    m.template write<fetch::keys::pose_y>(p.y, t);
-    m.template write<fetch::keys::pose_th>(heading, t);
+    m.write(fetch::mem::pose_x, p.x, t);
+    m.write(fetch::mem::pose_y, p.y, t);
+    m.write(fetch::mem::pose_th, heading, t);
     for (std::size_t i = 0; i != borg::enumeration_traits<fetch::location>::names.size(); ++i) {
         const auto* l = w.find_location(borg::enumeration_traits<fetch::location>::names[i]);
         if (l && std::hypot(l->position.x - p.x, l->position.y - p.y) < 0.2)
-            m.template write<fetch::keys::locations>(static_cast<fetch::location>(i), t);
+            m.write(fetch::mem::locations, static_cast<fetch::location>(i), t);
     }
-    const auto beam = m.template value<fetch::keys::gripper_beam>();
-    const auto closed = m.template value<fetch::keys::gripper_closed>();
-    m.template write<fetch::keys::cup_holding>(beam.value_or(false) && closed.value_or(false), t);
+    const auto beam = m.value(fetch::mem::gripper_beam);
+    const auto closed = m.value(fetch::mem::gripper_closed);
+    m.write(fetch::mem::cup_holding, beam.value_or(false) && closed.value_or(false), t);
 }
 
 bool load_world(const options& o, borg::sim::world& w) {
@@ -447,8 +447,8 @@ episode_result run_episode(Exec& exec, Update&& update, Step&& step, Now&& now, 
         const double t = now();
         perceive(exec.memory(), t);
         exec.tick(t);
-        const auto x = exec.memory().template value<fetch::keys::pose_x>();
-        const auto y = exec.memory().template value<fetch::keys::pose_y>();
+        const auto x = exec.memory().value(fetch::mem::pose_x);
+        const auto y = exec.memory().value(fetch::mem::pose_y);
         if (x && y) {
             if (last) r.distance += std::hypot(*x - last->x, *y - last->y);
             last = vec2{*x, *y};
@@ -566,7 +566,7 @@ int run_sim(const options& o, const borg::sim::world& w) {
         if constexpr (std::is_same_v<Root, fetch::follow_me>) {
             ok = p.x > start_x + 0.2;
             fmt::print("\nfollow_me for {:.1f} s simulated, {} ticks: robot.x {:.2f} -> {:.2f} m (world x {:.2f} -> {:.2f}), {}\n",
-                       res.seconds, res.ticks, 0.0, *exec.memory().template value<fetch::keys::robot_x>(), start_x, p.x,
+                       res.seconds, res.ticks, 0.0, *exec.memory().value(fetch::mem::robot_x), start_x, p.x,
                        ok ? "moved forward" : "DID NOT MOVE");
         } else {
             const int cup = w.object_index("cup");
@@ -623,8 +623,8 @@ int run_real(const options& o, const borg::sim::world& w, Transport link) {
             step(0.01);
             ctl.update(clock(), exec.memory());
         }
-        const auto x = exec.memory().template value<fetch::keys::pose_x>();
-        const auto y = exec.memory().template value<fetch::keys::pose_y>();
+        const auto x = exec.memory().value(fetch::mem::pose_x);
+        const auto y = exec.memory().value(fetch::mem::pose_y);
         const auto k = w.find_location("kitchen")->position;
         const bool at_kitchen = x && y && std::hypot(*x - k.x, *y - k.y) < 0.6;
         const bool ok = forever ? res.distance > 0.2 : res.ok && at_kitchen;

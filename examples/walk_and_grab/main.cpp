@@ -81,7 +81,7 @@ struct robot::walk_and_grab_1 {
     void update(auto& ctx) {
         for (const borg::failed_child& f : ctx.get_all_exceptions_behaviors()) {
             if (reported) break;
-            for (const borg::failure_reason& r : f) fmt::print("           walk_and_grab sees {} failed: {}\n", f.name, r.text);
+            for (const borg::failure_reason& r : f.reasons) fmt::print("           walk_and_grab sees {} failed: {}\n", f.name, r.text);
             reported = true;
             ctx.set_failed("could not grab the cup");
         }
@@ -113,13 +113,13 @@ struct printer {
 };
 
 void perceive(auto& m, const world::state& w, borg::seconds t) {
-    m.template write<robot::keys::locations>(w.at, t);
-    m.template write<robot::keys::cup_visible>(w.cup_on_table || w.holding, t);
-    m.template write<robot::keys::cup_holding>(w.holding, t);
-    if (w.cup_on_table) m.template write<robot::keys::cup_distance>(w.distance_to_cup, t);
-    m.template write<robot::keys::emptytable>(!w.cup_on_table && !w.holding, t);
-    m.template write<robot::keys::robot_battery>(12.6, t);
-    m.template write<robot::keys::robot_stalled>(false, t);
+    m.write(robot::mem::locations, w.at, t);
+    m.write(robot::mem::cup_visible, w.cup_on_table || w.holding, t);
+    m.write(robot::mem::cup_holding, w.holding, t);
+    if (w.cup_on_table) m.write(robot::mem::cup_distance, w.distance_to_cup, t);
+    m.write(robot::mem::emptytable, !w.cup_on_table && !w.holding, t);
+    m.write(robot::mem::robot_battery, 12.6, t);
+    m.write(robot::mem::robot_stalled, false, t);
 }
 
 }  // namespace

@@ -2,14 +2,20 @@
 //
 //   void update(auto& ctx) {
 //       if (ctx.failed_behaviors().contains("grab")) ctx.set_failed("could not grab");
-//       ctx.template child<"walk_to_kitchen">().set_params({.location = robot::location::hallway});
+//       ctx.child(robot::children::walk_and_grab_1::walk_to_kitchen).set_params({.location = robot::location::hallway});
 //       ctx.body() ...; ctx.memory() ...;
 //   }
+//
+// A child is named by its constant: the generated
+// `<ns>::children::<implementation>::<child>`, or `borg::child<"name">`
+// (the same type). `ctx.template child<"name">()` is the same call, spelled
+// with `.template` because ctx's type depends on a template parameter.
 //
 // Everything returns at once; nothing here allocates.
 #pragma once
 
 #include <cstddef>
+#include <span>
 #include <string_view>
 #include <utility>
 
@@ -22,11 +28,7 @@ namespace borg {
 /// A failed child and its reasons (the seed's get_all_exceptions_behaviors()).
 struct failed_child {
     std::string_view name;
-    const failure_reason* first = nullptr;
-    std::size_t count = 0;
-    [[nodiscard]] constexpr const failure_reason* begin() const noexcept { return first; }
-    [[nodiscard]] constexpr const failure_reason* end() const noexcept { return first + count; }
-    [[nodiscard]] constexpr std::size_t size() const noexcept { return count; }
+    std::span<const failure_reason> reasons;  // an exception's text, "timeout", or set_failed's reason
     friend constexpr bool operator==(const failed_child& a, const failed_child& b) noexcept {
         return a.name == b.name;
     }
@@ -40,9 +42,9 @@ public:
 
     constexpr child_handle(behavior_instance<Child>& instance, RT& rt) noexcept : instance_(instance), rt_(rt) {}
 
-    [[nodiscard]] constexpr borg::status status() const noexcept { return instance_.state(); }
-    [[nodiscard]] constexpr bool finished() const noexcept { return instance_.state() == status::finished; }
-    [[nodiscard]] constexpr bool running() const noexcept { return instance_.state() == status::running; }
+    [[nodiscard]] constexpr borg::status status() const noexcept { return instance_.status(); }
+    [[nodiscard]] constexpr bool finished() const noexcept { return instance_.status() == status::finished; }
+    [[nodiscard]] constexpr bool running() const noexcept { return instance_.status() == status::running; }
     [[nodiscard]] constexpr bool failed() const noexcept { return instance_.failed(); }
     [[nodiscard]] constexpr const auto& reasons() const noexcept { return instance_.reasons(); }
     [[nodiscard]] constexpr const params_type& params() const noexcept { return instance_.params(); }
@@ -92,10 +94,10 @@ public:
 
     /// The names of the children that finished / are running / have the failed flag.
     [[nodiscard]] constexpr auto finished_behaviors() const noexcept {
-        return names_where([](const auto& c) { return c.state() == status::finished; });
+        return names_where([](const auto& c) { return c.status() == status::finished; });
     }
     [[nodiscard]] constexpr auto running_behaviors() const noexcept {
-        return names_where([](const auto& c) { return c.state() == status::running; });
+        return names_where([](const auto& c) { return c.status() == status::running; });
     }
     [[nodiscard]] constexpr auto failed_behaviors() const noexcept {
         return names_where([](const auto& c) { return c.failed(); });
@@ -104,12 +106,18 @@ public:
     [[nodiscard]] constexpr auto get_all_exceptions_behaviors() const noexcept {
         fixed_list<failed_child, child_count> out;
         state_.children.apply([&](const auto&... c) {
-            ((c.failed() ? out.push_back({c.name(), c.reasons().begin(), c.reasons().size()}) : void()), ...);
+            ((c.failed() ? out.push_back({c.name(), {c.reasons().begin(), c.reasons().size()}}) : void()), ...);
         });
         return out;
     }
 
-    /// The child declared with name Name: `ctx.template child<"grab">()`.
+    /// The child declared with name Name: `ctx.child(borg::child<"grab">)`,
+    /// or by its generated constant, `ctx.child(robot::children::walk_and_grab_1::grab)`.
+    template <fixed_string Name>
+    [[nodiscard]] constexpr auto child(expr::child_ref<Name>) noexcept {
+        return child<Name>();
+    }
+    /// The same, as `ctx.template child<"grab">()`.
     template <fixed_string Name>
     [[nodiscard]] constexpr auto child() noexcept {
         static_assert(implementation_has_child<B, I, Name>::value);
@@ -118,6 +126,14 @@ public:
         using C = typename std::remove_reference_t<decltype(instance)>::behavior;
         return child_handle<C, RT>{instance, rt_};
     }
+    /// New parameters for the child: `ctx.set_params(borg::child<"reach">, {.target = 2})`;
+    /// its conditions see them from its next tick on.
+    template <fixed_string Name>
+    constexpr void set_params(expr::child_ref<Name>,
+                              const typename detail::named_child<B, I, Name>::params_type& params) noexcept {
+        child<Name>().set_params(params);
+    }
+    /// The same, as `ctx.template set_params<"reach">(params)`.
     template <fixed_string Name>
     constexpr void set_params(const auto& params) noexcept {
         child<Name>().set_params(params);

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <type_traits>
 #include <utility>
@@ -41,14 +42,11 @@ struct instance_info {
     std::string_view name;            // the child's name, or the root behavior's
     std::string_view behavior;
     std::string_view implementation;  // empty before the first start
-    borg::status state = status::idle;
+    borg::status status = borg::status::idle;
     bool failed = false;
     std::size_t depth = 0;            // 0 for the root
     std::uint32_t id = 0;
-    const failure_reason* first_reason = nullptr;
-    std::size_t reason_count = 0;
-    [[nodiscard]] constexpr const failure_reason* begin() const noexcept { return first_reason; }
-    [[nodiscard]] constexpr const failure_reason* end() const noexcept { return first_reason + reason_count; }
+    std::span<const failure_reason> reasons;  // why the failed flag is set, in the order it happened
 };
 
 /// Runs the behavior graph below Root. Body is what implementations drive
@@ -108,7 +106,7 @@ public:
             memory_.set_now(now);
         }
         ++ticks_;
-        if (root_.state() == status::running) root_.tick(*this);
+        if (root_.status() == status::running) root_.tick(*this);
     }
 
     /// Stops the root behavior and everything below it.
@@ -116,7 +114,7 @@ public:
 
     // ------------------------------------------------------------ state
 
-    [[nodiscard]] constexpr borg::status status() const noexcept { return root_.state(); }
+    [[nodiscard]] constexpr borg::status status() const noexcept { return root_.status(); }
     [[nodiscard]] constexpr bool failed() const noexcept { return root_.failed(); }
     [[nodiscard]] constexpr const auto& reasons() const noexcept { return root_.reasons(); }
     [[nodiscard]] constexpr const behavior_instance<Root>& root() const noexcept { return root_; }
@@ -170,6 +168,18 @@ public:
     [[nodiscard]] constexpr auto& selector() noexcept {
         return static_cast<selector_slot<B>&>(selectors_).selector;
     }
+    /// The same, named by an object of B's declaration: `exec.selector(robot::goto_location{})`
+    /// (no `.template` where the executive's type depends on a template parameter).
+    template <class B>
+    [[nodiscard]] constexpr auto& selector(const B&) noexcept {
+        static_assert(list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
+        return selector<B>();
+    }
+    template <class B>
+    [[nodiscard]] constexpr const auto& selector(const B&) const noexcept {
+        static_assert(list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
+        return static_cast<const selector_slot<B>&>(selectors_).selector;
+    }
 
     [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
 
@@ -215,8 +225,8 @@ private:
 
     template <class B>
     static instance_info info_of(const behavior_instance<B>& i, std::size_t depth) noexcept {
-        return {i.name(), B::name, i.implementation_name(), i.state(), i.failed(), depth, i.id(),
-                i.reasons().begin(), i.reasons().size()};
+        return {i.name(), B::name, i.implementation_name(), i.status(), i.failed(), depth, i.id(),
+                {i.reasons().begin(), i.reasons().size()}};
     }
 
     /// Gives every m.wasever query of the graph its latch.

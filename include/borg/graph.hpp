@@ -106,6 +106,24 @@ struct implementation_has_child {
     static constexpr bool value = true;
 };
 
+namespace detail {
+/// The child named Name of implementation I (of behavior B): its
+/// `behavior` and that behavior's `params_type`. When I has no such child,
+/// implementation_has_child fails the build, naming all three.
+template <class B, class I, fixed_string Name, std::size_t K = child_index<I, Name>()>
+struct named_child {
+    using behavior = type_at_t<child_behaviors_t<I>, K>;
+    using params_type = typename behavior::params_type;
+};
+struct no_child_params {};
+template <class B, class I, fixed_string Name>
+struct named_child<B, I, Name, no_such_child> {
+    static_assert(implementation_has_child<B, I, Name>::value);
+    using behavior = void;
+    using params_type = no_child_params;  // not reached: the build fails above
+};
+}  // namespace detail
+
 // ---------------------------------------------------------------- containment
 
 /// Instantiated only when a behavior contains itself: the template

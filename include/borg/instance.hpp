@@ -147,9 +147,9 @@ struct instance_environment : detail::memory_environment<Memory> {
         static_assert(implementation_has_child<B, I, Name>::value);
         if constexpr (child_index<I, Name>() != no_such_child) {
             const instance_core& c = child_at<child_index<I, Name>()>(state.children);
-            if constexpr (Query == expr::child_query::finished) return c.state() == status::finished;
+            if constexpr (Query == expr::child_query::finished) return c.status() == status::finished;
             else if constexpr (Query == expr::child_query::failed) return c.failed();
-            else return c.state() == status::running;
+            else return c.status() == status::running;
         } else {
             return false;
         }
@@ -276,7 +276,7 @@ public:
         fail(rt, reasons_.sink(), kind, text);
     }
 
-    /// One tick of this instance, which must be running (state() ==
+    /// One tick of this instance, which must be running (status() ==
     /// status::running; the caller tests it, see the top of this file).
     template <class RT>
     void tick(RT& rt) {
@@ -393,15 +393,15 @@ private:
         // 4. children, in declared order: a running one is ticked; an idle
         //    one starts when its precondition holds, and is ticked if it runs
         //    (one call of each child's tick, so that it is inlined here)
-        ((static_cast<child_slot_t<I, C>&>(st.children).instance.state() == status::running ||
-                  (static_cast<child_slot_t<I, C>&>(st.children).instance.state() == status::idle &&
+        ((static_cast<child_slot_t<I, C>&>(st.children).instance.status() == status::running ||
+                  (static_cast<child_slot_t<I, C>&>(st.children).instance.status() == status::idle &&
                    child_declaration_v<I, C>.precondition.holds(
                        static_cast<condition_env_t<env_type, decltype(child_declaration_v<I, C>.precondition)>>(env)) &&
                    // started through the shared rare path with the child's steps;
                    // ticked if it runs (a selector may refuse to choose)
                    (static_cast<child_slot_t<I, C>&>(st.children)
                         .instance.start_run(rt, child_instance_t<I, C>::access(rt)),
-                    static_cast<child_slot_t<I, C>&>(st.children).instance.state() == status::running))
+                    static_cast<child_slot_t<I, C>&>(st.children).instance.status() == status::running))
               ? static_cast<child_slot_t<I, C>&>(st.children).instance.tick(rt)
               : void()),
          ...);

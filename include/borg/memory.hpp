@@ -1,10 +1,15 @@
 // borg/memory.hpp - typed facts with time stamps, queried by conditions.
 //
 //   borg::memory<robot::memory_schema> m;
-//   m.write<robot::keys::cup_holding>(true, now);      // or m.write<"cup.holding">(true, now)
-//   m.value<robot::keys::cup_holding>();               // std::optional<bool>
+//   m.write(robot::mem::cup_holding, true, now);       // or m.write<"cup.holding">(true, now)
+//   m.value(robot::mem::cup_holding);                  // std::optional<bool>
 //   m.holds(borg::isnow(robot::mem::cup_holding == true));
 //
+// - A key is named by its constant (mem::cup_holding), an object of its
+//   declaration (keys::cup_holding{}), or as a template argument
+//   (write<keys::cup_holding>(v, t), write<"cup.holding">(v, t)). The
+//   first two need no `.template` where the memory's type depends on a
+//   template parameter (inside update(auto& ctx)); all are the same call.
 // - A write stores the value and its time stamp. Writing a value of the
 //   wrong type does not compile; a NaN into a float key, a text longer than
 //   a string key's capacity or an integer out of range is refused: the
@@ -33,6 +38,7 @@
 #include "borg/attributes.hpp"
 #include "borg/expr/queries.hpp"
 #include "borg/expr/reads_parameter.hpp"
+#include "borg/memory_key_argument.hpp"
 #include "borg/memory_schema.hpp"
 #include "borg/time.hpp"
 #include "borg/type_list.hpp"
@@ -183,11 +189,28 @@ public:
         return write<key_named_t<Schema, Name>>(v, now_);
     }
 
+    /// Writes to the key `key` names: write(mem::cup_holding, true, now), or
+    /// write(keys::cup_holding{}, true, now). The same write as write<Key>(v, at).
+    template <class KeyArg, class V>
+    BORG_INLINE constexpr write_status write(KeyArg key, const V& v, seconds at) noexcept {
+        static_assert(memory_key_argument<KeyArg>,
+                      "borg memory: the first argument names no memory key; pass the key's constant "
+                      "(mem::<key>) or an object of its declaration (keys::<key>{})");
+        (void)key;
+        if constexpr (memory_key_argument<KeyArg>) return write<key_of_argument_t<KeyArg>>(v, at);
+        else return write_status::ok;  // not reached: the build fails above
+    }
+    template <class KeyArg, class V>
+    BORG_INLINE constexpr write_status write(KeyArg key, const V& v) noexcept {
+        return write(key, v, now_);
+    }
+
     // ------------------------------------------------------------ reading
 
     /// The latest value of Key, or nothing if it was never written.
     template <class Key>
     [[nodiscard]] constexpr std::optional<typename Key::type> value() const noexcept {
+        static_assert(list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
         const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
         if (!slot.written) return std::nullopt;
         return slot.value;
@@ -196,11 +219,35 @@ public:
     [[nodiscard]] constexpr auto value() const noexcept {
         return value<key_named_t<Schema, Name>>();
     }
+    /// The latest value of the key `key` names: value(mem::cup_holding).
+    template <class KeyArg>
+    [[nodiscard]] BORG_INLINE constexpr auto value(KeyArg key) const noexcept {
+        static_assert(memory_key_argument<KeyArg>,
+                      "borg memory: the first argument names no memory key; pass the key's constant "
+                      "(mem::<key>) or an object of its declaration (keys::<key>{})");
+        (void)key;
+        if constexpr (memory_key_argument<KeyArg>) return value<key_of_argument_t<KeyArg>>();
+    }
 
     /// When Key was last written (borg::never if it was not).
     template <class Key>
     [[nodiscard]] constexpr seconds written_at() const noexcept {
+        static_assert(list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
         return static_cast<const detail::key_slot<Key>&>(slots_).written_at;
+    }
+    template <fixed_string Name>
+    [[nodiscard]] constexpr seconds written_at() const noexcept {
+        return written_at<key_named_t<Schema, Name>>();
+    }
+    /// When the key `key` names was last written: written_at(mem::cup_holding).
+    template <class KeyArg>
+    [[nodiscard]] BORG_INLINE constexpr seconds written_at(KeyArg key) const noexcept {
+        static_assert(memory_key_argument<KeyArg>,
+                      "borg memory: the first argument names no memory key; pass the key's constant "
+                      "(mem::<key>) or an object of its declaration (keys::<key>{})");
+        (void)key;
+        if constexpr (memory_key_argument<KeyArg>) return written_at<key_of_argument_t<KeyArg>>();
+        else return never;  // not reached: the build fails above
     }
 
     /// True when `condition` holds on this memory. It may read memory keys

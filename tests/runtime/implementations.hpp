@@ -58,6 +58,9 @@ struct failed_entry {
 
 /// What the tests ask of implementations, and what implementations saw.
 struct control {
+    // the spelling of child and set_params calls: `ctx.child(borg::child<"name">)`,
+    // or with .template, `ctx.template child<"name">()` (both must work alike)
+    bool old_spelling = false;
     // exc_parent_1
     bool ask_stop = false;
     bool ask_keeper = false;
@@ -130,7 +133,7 @@ std::vector<failed_entry> entries(const List& list) {
     std::vector<failed_entry> out;
     for (const auto& c : list) {
         failed_entry f{std::string{c.name}, {}};
-        for (const auto& r : c) f.reasons.emplace_back(r.text);
+        for (const auto& r : c.reasons) f.reasons.emplace_back(r.text);
         out.push_back(std::move(f));
     }
     return out;
@@ -166,7 +169,8 @@ struct exc_parent_1 {
     template <class Ctx>
     void update(Ctx& ctx) {
         if (rtt::ctl.ask_stop) {
-            ctx.template child<"asked">().stop_in_case_of_exception(true);
+            if (rtt::ctl.old_spelling) ctx.template child<"asked">().stop_in_case_of_exception(true);
+            else ctx.child(borg::child<"asked">).stop_in_case_of_exception(true);
             rtt::ctl.by_name_keeper = ctx.stop_in_case_of_exception("keeper", false);
             rtt::ctl.by_name_nobody = ctx.stop_in_case_of_exception("nobody", true);
             rtt::ctl.ask_stop = false;
@@ -216,7 +220,8 @@ struct once_parent_1 {
         }
         if (rtt::ctl.restart_by_handle) {
             rtt::ctl.restart_by_handle = false;
-            ctx.template child<"once">().restart();
+            if (rtt::ctl.old_spelling) ctx.template child<"once">().restart();
+            else ctx.child(borg::child<"once">).restart();
         }
     }
 };
@@ -231,13 +236,16 @@ struct reach_1 {};
 struct param_parent_1 {
     template <class Ctx>
     void update(Ctx& ctx) {
-        auto reach = ctx.template child<"reach">();
+        auto reach = rtt::ctl.old_spelling ? ctx.template child<"reach">() : ctx.child(borg::child<"reach">);
         if (rtt::ctl.new_target) {
             reach.set_params({.target = *rtt::ctl.new_target});
             rtt::ctl.new_target.reset();
         }
         if (rtt::ctl.new_target_by_name) {
-            ctx.template set_params<"reach">(rt::reach_params{.target = *rtt::ctl.new_target_by_name});
+            if (rtt::ctl.old_spelling)
+                ctx.template set_params<"reach">(rt::reach_params{.target = *rtt::ctl.new_target_by_name});
+            else
+                ctx.set_params(borg::child<"reach">, {.target = *rtt::ctl.new_target_by_name});
             rtt::ctl.new_target_by_name.reset();
         }
         rtt::ctl.target_seen = reach.params().target;
@@ -246,10 +254,17 @@ struct param_parent_1 {
 struct pair_parent_1 {
     template <class Ctx>
     void update(Ctx& ctx) {
-        rtt::ctl.low_target = ctx.template child<"low">().params().target;
-        rtt::ctl.high_target = ctx.template child<"high">().params().target;
-        rtt::ctl.low_status = ctx.template child<"low">().status();
-        rtt::ctl.high_status = ctx.template child<"high">().status();
+        if (rtt::ctl.old_spelling) {
+            rtt::ctl.low_target = ctx.template child<"low">().params().target;
+            rtt::ctl.high_target = ctx.template child<"high">().params().target;
+            rtt::ctl.low_status = ctx.template child<"low">().status();
+            rtt::ctl.high_status = ctx.template child<"high">().status();
+        } else {
+            rtt::ctl.low_target = ctx.child(borg::child<"low">).params().target;
+            rtt::ctl.high_target = ctx.child(borg::child<"high">).params().target;
+            rtt::ctl.low_status = ctx.child(borg::child<"low">).status();
+            rtt::ctl.high_status = ctx.child(borg::child<"high">).status();
+        }
     }
 };
 

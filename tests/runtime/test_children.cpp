@@ -2,8 +2,10 @@
 // stop, parameters, what the context reports, find and for_each_instance.
 #include "implementations.hpp"
 
+#include <span>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <vector>
 
 #include <doctest/doctest.h>
@@ -25,7 +27,7 @@ TEST_CASE("children run in declared order; an idle child starts when its precond
                              "update seq_a",
                              "update seq_parent",
                          });
-    CHECK(exec.find("seq_parent/mid")->state == borg::status::idle);
+    CHECK(exec.find("seq_parent/mid")->status == borg::status::idle);
 
     rtt::events.clear();
     exec.memory().write<rt::keys::seq_go>(true, 1.0);
@@ -96,15 +98,15 @@ TEST_CASE("a finished child does not start again by itself") {
     auto& m = exec.memory();
     exec.start();
     exec.tick(0.0);
-    REQUIRE(exec.find("once_parent/once")->state == borg::status::running);
+    REQUIRE(exec.find("once_parent/once")->status == borg::status::running);
     m.write<rt::keys::once_done>(true, 1.0);
     exec.tick(1.0);
-    CHECK(exec.find("once_parent/once")->state == borg::status::finished);
+    CHECK(exec.find("once_parent/once")->status == borg::status::finished);
 
     // its precondition (True) still holds and its postcondition no longer does
     m.write<rt::keys::once_done>(false, 2.0);
     for (double t = 2.0; t < 10.0; t += 1.0) exec.tick(t);
-    CHECK(exec.find("once_parent/once")->state == borg::status::finished);
+    CHECK(exec.find("once_parent/once")->status == borg::status::finished);
     CHECK(rtt::lines_starting("start once [").size() == 1);
     CHECK(rtt::count("update once_a") == 1);  // the tick it started; not after it finished
 }
@@ -117,15 +119,15 @@ TEST_CASE("restart: ctx.restart(name) and ctx.child<name>().restart() start the 
     exec.tick(0.0);
     m.write<rt::keys::once_done>(true, 1.0);
     exec.tick(1.0);
-    REQUIRE(exec.find("once_parent/once")->state == borg::status::finished);
+    REQUIRE(exec.find("once_parent/once")->status == borg::status::finished);
     m.write<rt::keys::once_done>(false, 2.0);
 
     rtt::ctl.restart_by_name = true;
     exec.tick(2.0);  // the parent's update restarts it: idle, after its own tick
-    CHECK(exec.find("once_parent/once")->state == borg::status::idle);
+    CHECK(exec.find("once_parent/once")->status == borg::status::idle);
     CHECK_FALSE(rtt::ctl.restart_unknown_result);  // ctx.restart("nobody") finds no child
     exec.tick(3.0);
-    CHECK(exec.find("once_parent/once")->state == borg::status::running);
+    CHECK(exec.find("once_parent/once")->status == borg::status::running);
     CHECK(exec.find("once_parent/once")->implementation == "once_b");  // round_robin: the next one
     CHECK(rtt::lines_starting("start once [") == strings{"start once [once_a]", "start once [once_b]"});
 
@@ -133,13 +135,13 @@ TEST_CASE("restart: ctx.restart(name) and ctx.child<name>().restart() start the 
     rtt::ctl.restart_by_handle = true;
     exec.tick(4.0);
     CHECK(rtt::count("stop once (restarted)") == 1);
-    CHECK(exec.find("once_parent/once")->state == borg::status::idle);
+    CHECK(exec.find("once_parent/once")->status == borg::status::idle);
     exec.tick(5.0);
-    CHECK(exec.find("once_parent/once")->state == borg::status::running);
+    CHECK(exec.find("once_parent/once")->status == borg::status::running);
     CHECK(exec.find("once_parent/once")->implementation == "once_a");
     m.write<rt::keys::once_done>(true, 6.0);
     exec.tick(6.0);
-    CHECK(exec.find("once_parent/once")->state == borg::status::finished);
+    CHECK(exec.find("once_parent/once")->status == borg::status::finished);
     CHECK(rtt::lines_starting("start once [").size() == 3);
 }
 
@@ -184,7 +186,7 @@ TEST_CASE("stopping an instance stops its running children first") {
         rtt::events.clear();
         exec.tick(2.0);
         CHECK(rtt::events == strings{"update deep_other", "update deep_parent"});
-        CHECK(exec.find("deep_parent/mid")->state == borg::status::stopped);
+        CHECK(exec.find("deep_parent/mid")->status == borg::status::stopped);
         CHECK_FALSE(exec.find("deep_parent/mid")->failed);
         CHECK_FALSE(exec.find("deep_parent/mid/leaf"));  // a stopped instance has no children
     }
@@ -198,14 +200,14 @@ TEST_CASE("set_params on a child: its conditions see the new values at its next 
     exec.start();
     exec.tick(0.0);
     CHECK(rtt::ctl.target_seen == 10);
-    CHECK(exec.find("param_parent/reach")->state == borg::status::running);  // 5 >= 10 is false
+    CHECK(exec.find("param_parent/reach")->status == borg::status::running);  // 5 >= 10 is false
 
     rtt::ctl.new_target = 2;
     exec.tick(0.1);  // the child ticks before its parent's update sets the parameters
     CHECK(rtt::ctl.target_seen == 2);
-    CHECK(exec.find("param_parent/reach")->state == borg::status::running);
+    CHECK(exec.find("param_parent/reach")->status == borg::status::running);
     exec.tick(0.2);
-    CHECK(exec.find("param_parent/reach")->state == borg::status::finished);  // 5 >= 2
+    CHECK(exec.find("param_parent/reach")->status == borg::status::finished);  // 5 >= 2
 
     SUBCASE("ctx.set_params<name>(...) does the same") {
         rtt::logged_executive<rt::param_parent> other;
@@ -215,9 +217,9 @@ TEST_CASE("set_params on a child: its conditions see the new values at its next 
         rtt::ctl.new_target_by_name = 4;
         other.tick(0.1);
         CHECK(rtt::ctl.target_seen == 4);
-        CHECK(other.find("param_parent/reach")->state == borg::status::running);
+        CHECK(other.find("param_parent/reach")->status == borg::status::running);
         other.tick(0.2);
-        CHECK(other.find("param_parent/reach")->state == borg::status::finished);
+        CHECK(other.find("param_parent/reach")->status == borg::status::finished);
     }
 }
 
@@ -290,14 +292,14 @@ TEST_CASE("exec.find(path) and for_each_instance") {
 
     struct row {
         std::string name, behavior, implementation;
-        borg::status state;
+        borg::status status;
         std::size_t depth;
         bool operator==(const row&) const = default;
     };
     auto rows = [&] {
         std::vector<row> out;
         exec.for_each_instance([&](const borg::instance_info& i) {
-            out.push_back({std::string{i.name}, std::string{i.behavior}, std::string{i.implementation}, i.state,
+            out.push_back({std::string{i.name}, std::string{i.behavior}, std::string{i.implementation}, i.status,
                            i.depth});
         });
         return out;
@@ -322,9 +324,12 @@ TEST_CASE("exec.find(path) and for_each_instance") {
     CHECK(leaf->behavior == "deep_leaf");
     CHECK(leaf->implementation == "deep_leaf_1");
     CHECK(leaf->depth == 2);
-    CHECK(leaf->state == borg::status::running);
+    CHECK(leaf->status == borg::status::running);
     CHECK_FALSE(leaf->failed);
-    CHECK(leaf->reason_count == 0);
+    CHECK(leaf->reasons.empty());
+    static_assert(std::is_same_v<decltype(borg::instance_info::reasons), std::span<const borg::failure_reason>>);
+    static_assert(std::is_same_v<decltype(borg::failed_child::reasons), std::span<const borg::failure_reason>>);
+    static_assert(std::is_same_v<decltype(borg::instance_info::status), borg::status>);
     CHECK(exec.find("deep_parent")->depth == 0);
     CHECK(exec.find("deep_parent/other")->behavior == "deep_other");
     for (std::string_view missing : {"", "deep_parent/leaf", "mid/leaf", "deep_parent/mid/leaf/x", "deep_parent/mi",

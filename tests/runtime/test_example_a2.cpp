@@ -36,18 +36,18 @@ TEST_CASE("example A.2: walk_and_grab grabs the cup, then walks to the kitchen")
 
     see(exec, 0.0, false, rt::location::hallway);
     exec.tick(0.0);  // grab starts; approach starts and finishes (visible, and was ever not holding); closegripper starts
-    CHECK(exec.find("walk_and_grab/grab")->state == borg::status::running);
+    CHECK(exec.find("walk_and_grab/grab")->status == borg::status::running);
     CHECK(exec.find("walk_and_grab/grab")->implementation == "grab_object_1");
-    CHECK(exec.find("walk_and_grab/grab/approach")->state == borg::status::finished);
-    CHECK(exec.find("walk_and_grab/grab/closegripper")->state == borg::status::running);
-    CHECK(exec.find("walk_and_grab/walk_to_kitchen")->state == borg::status::idle);
+    CHECK(exec.find("walk_and_grab/grab/approach")->status == borg::status::finished);
+    CHECK(exec.find("walk_and_grab/grab/closegripper")->status == borg::status::running);
+    CHECK(exec.find("walk_and_grab/walk_to_kitchen")->status == borg::status::idle);
 
     see(exec, 0.1, true, rt::location::hallway);
     exec.tick(0.1);  // closegripper finishes
     see(exec, 0.2, true, rt::location::hallway);
     exec.tick(0.2);  // grab finishes; walk_to_kitchen starts
-    CHECK(exec.find("walk_and_grab/grab")->state == borg::status::finished);
-    CHECK(exec.find("walk_and_grab/walk_to_kitchen")->state == borg::status::running);
+    CHECK(exec.find("walk_and_grab/grab")->status == borg::status::finished);
+    CHECK(exec.find("walk_and_grab/walk_to_kitchen")->status == borg::status::running);
     see(exec, 0.3, true, rt::location::kitchen);
     exec.tick(0.3);  // walk_to_kitchen finishes
     see(exec, 0.4, true, rt::location::kitchen);
@@ -81,18 +81,18 @@ TEST_CASE("example A.2: the table turns out empty while grabbing; grab fails, is
     exec.start();
     see(exec, 0.0, false, rt::location::hallway);
     exec.tick(0.0);
-    REQUIRE(exec.find("walk_and_grab/grab/closegripper")->state == borg::status::running);
+    REQUIRE(exec.find("walk_and_grab/grab/closegripper")->status == borg::status::running);
 
     see(exec, 0.1, false, rt::location::hallway);
     exec.memory().write<rt::keys::emptytable>(true, 0.1);
     exec.tick(0.1);
     const auto grab = exec.find("walk_and_grab/grab");
     REQUIRE(grab);
-    CHECK(grab->state == borg::status::stopped);
+    CHECK(grab->status == borg::status::stopped);
     CHECK(grab->failed);
-    REQUIRE(grab->reason_count == 1);
-    CHECK(grab->begin()->kind == borg::failure_reason::exception);
-    CHECK(grab->begin()->text == "m.isnow(emptytable == true)");
+    REQUIRE(grab->reasons.size() == 1);
+    CHECK(grab->reasons[0].kind == borg::failure_reason::exception);
+    CHECK(grab->reasons[0].text == "m.isnow(emptytable == true)");
     CHECK(rtt::position("stop closegripper (its parent stopped)") < rtt::position("stop grab (exception)"));
     CHECK(rtt::ctl.a2_exceptions == std::vector<rtt::failed_entry>{{"grab", {"m.isnow(emptytable == true)"}}});
     CHECK(rtt::ctl.a2_running.empty());
@@ -102,8 +102,8 @@ TEST_CASE("example A.2: the table turns out empty while grabbing; grab fails, is
         see(exec, t, true, rt::location::kitchen);
         exec.tick(t);
     }
-    CHECK(exec.find("walk_and_grab/grab")->state == borg::status::stopped);
-    CHECK(exec.find("walk_and_grab/walk_to_kitchen")->state == borg::status::idle);
+    CHECK(exec.find("walk_and_grab/grab")->status == borg::status::stopped);
+    CHECK(exec.find("walk_and_grab/walk_to_kitchen")->status == borg::status::idle);
     CHECK(rtt::lines_starting("start walk_to_kitchen").empty());
     CHECK(exec.status() == borg::status::running);
     CHECK_FALSE(exec.failed());  // the caller (here: nobody) decides what grab's failure means

@@ -14,13 +14,13 @@ TEST_CASE("selector feedback: success, failure, and no lesson when the parent st
     auto student = [&] { return exec.find("learn_parent/student"); };
     exec.start();
     exec.tick(0.0);
-    REQUIRE(student()->state == borg::status::running);
+    REQUIRE(student()->status == borg::status::running);
     CHECK(stats().plays == 0);
 
     // 1. finished without the failed flag: a success of 1 s
     m.write<rt::keys::learn_done>(true, 1.0);
     exec.tick(1.0);
-    REQUIRE(student()->state == borg::status::finished);
+    REQUIRE(student()->status == borg::status::finished);
     CHECK(stats().plays == 1);
     CHECK(stats().successes == 1);
     CHECK(stats().durations.mean == doctest::Approx(1.0));
@@ -30,10 +30,10 @@ TEST_CASE("selector feedback: success, failure, and no lesson when the parent st
     rtt::ctl.restart_student = true;
     exec.tick(2.0);
     exec.tick(3.0);
-    REQUIRE(student()->state == borg::status::running);
+    REQUIRE(student()->status == borg::status::running);
     m.write<rt::keys::learn_boom>(true, 4.0);
     exec.tick(4.0);
-    REQUIRE(student()->state == borg::status::stopped);
+    REQUIRE(student()->status == borg::status::stopped);
     REQUIRE(student()->failed);
     CHECK(stats().plays == 2);
     CHECK(stats().successes == 1);
@@ -44,10 +44,10 @@ TEST_CASE("selector feedback: success, failure, and no lesson when the parent st
     rtt::ctl.restart_student = true;
     exec.tick(5.0);
     exec.tick(6.0);
-    REQUIRE(student()->state == borg::status::running);
+    REQUIRE(student()->status == borg::status::running);
     rtt::ctl.stop_student = true;
     exec.tick(7.0);
-    REQUIRE(student()->state == borg::status::stopped);
+    REQUIRE(student()->status == borg::status::stopped);
     REQUIRE_FALSE(student()->failed);
     CHECK(stats().plays == 2);
 
@@ -55,22 +55,22 @@ TEST_CASE("selector feedback: success, failure, and no lesson when the parent st
     rtt::ctl.restart_student = true;
     exec.tick(8.0);
     exec.tick(9.0);
-    REQUIRE(student()->state == borg::status::running);
+    REQUIRE(student()->status == borg::status::running);
     rtt::ctl.restart_student = true;
     exec.tick(10.0);
-    CHECK(student()->state == borg::status::idle);
+    CHECK(student()->status == borg::status::idle);
     CHECK(stats().plays == 2);
 
     // 5. timed out (the failed flag), then stopped by its parent: a failure
     exec.tick(11.0);
-    REQUIRE(student()->state == borg::status::running);
+    REQUIRE(student()->status == borg::status::running);
     exec.tick(200.0);
     REQUIRE(student()->failed);
-    REQUIRE(student()->state == borg::status::running);
+    REQUIRE(student()->status == borg::status::running);
     CHECK(stats().plays == 2);  // the flag alone teaches nothing yet
     rtt::ctl.stop_student = true;
     exec.tick(201.0);
-    CHECK(student()->state == borg::status::stopped);
+    CHECK(student()->status == borg::status::stopped);
     CHECK(stats().plays == 3);
     CHECK(stats().successes == 1);
 

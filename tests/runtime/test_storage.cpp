@@ -128,10 +128,10 @@ TEST_CASE("an implementation object lives exactly as long as its run: built at t
         exec.start();
         exec.tick(0.0);
         CHECK(alive == 2);  // the parent's implementation and its child's
-        REQUIRE(exec.find("lifetime_parent/life")->state == borg::status::running);
+        REQUIRE(exec.find("lifetime_parent/life")->status == borg::status::running);
         m.write<rt::keys::life_done>(true, 1.0);
         exec.tick(1.0);
-        CHECK(exec.find("lifetime_parent/life")->state == borg::status::finished);
+        CHECK(exec.find("lifetime_parent/life")->status == borg::status::finished);
         CHECK(alive == 1);  // the child's is gone, the parent's runs on
         m.write<rt::keys::life_done>(false, 2.0);
         exec.start();  // restarted: the parent's destroyed and rebuilt, a new child built

@@ -59,8 +59,8 @@ TEST_CASE("postcondition true: finished, its running children stopped, its selec
     exec.start();
     m.write<rt::keys::order_go>(true, 0.0);
     exec.tick(0.0);
-    REQUIRE(exec.find("order_root/first")->state == borg::status::running);
-    REQUIRE(exec.find("order_root/second")->state == borg::status::running);
+    REQUIRE(exec.find("order_root/first")->status == borg::status::running);
+    REQUIRE(exec.find("order_root/second")->status == borg::status::running);
 
     m.write<rt::keys::order_done>(true, 0.25);
     exec.tick(0.25);
@@ -153,7 +153,7 @@ TEST_CASE("an exception sets the failed flag with its text, and stops the child 
     for (const char* c : {"exc_parent/stopper", "exc_parent/keeper", "exc_parent/asked"}) {
         CAPTURE(c);
         REQUIRE(exec.find(c));
-        CHECK(exec.find(c)->state == borg::status::running);
+        CHECK(exec.find(c)->status == borg::status::running);
         CHECK_FALSE(exec.find(c)->failed);
     }
 
@@ -165,15 +165,15 @@ TEST_CASE("an exception sets the failed flag with its text, and stops the child 
     REQUIRE(stopper);
     REQUIRE(keeper);
     REQUIRE(asked);
-    CHECK(stopper->state == borg::status::stopped);  // stop_on_exception = true in behaviors.config
-    CHECK(keeper->state == borg::status::running);   // not asked: failed, but running
-    CHECK(asked->state == borg::status::stopped);    // asked from C++
+    CHECK(stopper->status == borg::status::stopped);  // stop_on_exception = true in behaviors.config
+    CHECK(keeper->status == borg::status::running);   // not asked: failed, but running
+    CHECK(asked->status == borg::status::stopped);    // asked from C++
     for (const auto& i : {*stopper, *keeper, *asked}) {
         CAPTURE(i.name);
         CHECK(i.failed);
-        REQUIRE(i.reason_count == 1);
-        CHECK(i.begin()->kind == borg::failure_reason::exception);
-        CHECK(i.begin()->text == "m.isnow(boom == true)");
+        REQUIRE(i.reasons.size() == 1);
+        CHECK(i.reasons[0].kind == borg::failure_reason::exception);
+        CHECK(i.reasons[0].text == "m.isnow(boom == true)");
     }
     CHECK(rtt::count("exception stopper (m.isnow(boom == true))") == 1);
     CHECK(rtt::count("stop stopper (exception)") == 1);
@@ -185,14 +185,14 @@ TEST_CASE("an exception sets the failed flag with its text, and stops the child 
     exec.tick(2.0);
     CHECK(rtt::count("update fragile") == keeper_updates + 1);  // only keeper is still updated
     CHECK(rtt::count("exception keeper (m.isnow(boom == true))") == 1);
-    CHECK(exec.find("exc_parent/stopper")->state == borg::status::stopped);
+    CHECK(exec.find("exc_parent/stopper")->status == borg::status::stopped);
 
     // asked later, while the exception still holds: stopped at its next tick
     rtt::ctl.ask_keeper = true;
     exec.tick(3.0);
-    CHECK(exec.find("exc_parent/keeper")->state == borg::status::running);
+    CHECK(exec.find("exc_parent/keeper")->status == borg::status::running);
     exec.tick(4.0);
-    CHECK(exec.find("exc_parent/keeper")->state == borg::status::stopped);
+    CHECK(exec.find("exc_parent/keeper")->status == borg::status::stopped);
     CHECK(rtt::count("stop keeper (exception)") == 1);
 
     SUBCASE("the root: stopped on an exception only with start(params, true)") {

@@ -36,14 +36,14 @@ TEST_CASE("a child's success is recorded with its duration, a failure when it is
     auto student = [&] { return *exec.find("teacher/student"); };
     exec.start();
     exec.tick(0.0);
-    REQUIRE(student().state == borg::status::running);
+    REQUIRE(student().status == borg::status::running);
     REQUIRE(student().implementation == "student_a");  // fixed: the first
     CHECK(sel.stats(0).plays == 0);
 
     SUBCASE("finished without the failed flag: a success of its duration") {
         m.write<sel::keys::child_done>(true, 1.5);
         exec.tick(1.5);
-        REQUIRE(student().state == borg::status::finished);
+        REQUIRE(student().status == borg::status::finished);
         CHECK(sel.stats(0).plays == 1);
         CHECK(sel.stats(0).successes == 1);
         CHECK(sel.stats(0).reward_sum == 1.0);
@@ -55,7 +55,7 @@ TEST_CASE("a child's success is recorded with its duration, a failure when it is
         lab.restart_student = true;
         exec.tick(2.0);  // restarted: idle
         exec.tick(2.0);  // started again
-        REQUIRE(student().state == borg::status::running);
+        REQUIRE(student().status == borg::status::running);
         m.write<sel::keys::child_done>(true, 2.25);
         exec.tick(2.25);
         CHECK(sel.stats(0).plays == 2);
@@ -66,11 +66,11 @@ TEST_CASE("a child's success is recorded with its duration, a failure when it is
         lab.student_fail = true;
         exec.tick(1.0);
         REQUIRE(student().failed);
-        REQUIRE(student().state == borg::status::running);
+        REQUIRE(student().status == borg::status::running);
         CHECK(sel.stats(0).plays == 0);  // the flag alone teaches nothing yet
         lab.stop_student = true;
         exec.tick(2.0);
-        REQUIRE(student().state == borg::status::stopped);
+        REQUIRE(student().status == borg::status::stopped);
         CHECK(sel.stats(0).plays == 1);
         CHECK(sel.stats(0).successes == 0);
         CHECK(sel.stats(0).reward_sum == 0.0);
@@ -79,7 +79,7 @@ TEST_CASE("a child's success is recorded with its duration, a failure when it is
     SUBCASE("its exception with stop_on_exception: a failure") {
         m.write<sel::keys::child_boom>(true, 3.0);
         exec.tick(3.0);
-        REQUIRE(student().state == borg::status::stopped);
+        REQUIRE(student().status == borg::status::stopped);
         REQUIRE(student().failed);
         CHECK(sel.stats(0).plays == 1);
         CHECK(sel.stats(0).successes == 0);
@@ -87,7 +87,7 @@ TEST_CASE("a child's success is recorded with its duration, a failure when it is
     SUBCASE("timed out, then its parent finished: a failure") {
         exec.tick(50.5);
         REQUIRE(student().failed);
-        REQUIRE(student().state == borg::status::running);
+        REQUIRE(student().status == borg::status::running);
         m.write<sel::keys::parent_done>(true, 51.0);
         exec.tick(51.0);
         CHECK(exec.status() == borg::status::finished);
@@ -103,7 +103,7 @@ TEST_CASE("a child's success is recorded with its duration, a failure when it is
         REQUIRE(student().failed);
         m.write<sel::keys::child_done>(true, 2.0);
         exec.tick(2.0);
-        REQUIRE(student().state == borg::status::finished);
+        REQUIRE(student().status == borg::status::finished);
         CHECK(sel.stats(0).plays == 1);
         CHECK(sel.stats(0).successes == 0);
     }
@@ -124,19 +124,19 @@ TEST_CASE("no lesson when the parent stops a running child before it finished or
 
     exec.start();
     exec.tick(0.0);
-    REQUIRE(student().state == borg::status::running);
+    REQUIRE(student().status == borg::status::running);
 
     SUBCASE("stopped") {
         lab.stop_student = true;
         exec.tick(1.0);
-        REQUIRE(student().state == borg::status::stopped);
+        REQUIRE(student().status == borg::status::stopped);
         REQUIRE_FALSE(student().failed);
         CHECK(unchanged());
     }
     SUBCASE("restarted") {
         lab.restart_student = true;
         exec.tick(1.0);
-        REQUIRE(student().state == borg::status::idle);
+        REQUIRE(student().status == borg::status::idle);
         CHECK(unchanged());
     }
     SUBCASE("its parent finished") {

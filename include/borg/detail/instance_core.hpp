@@ -100,7 +100,10 @@ public:
     explicit constexpr instance_core(const behavior_facts& facts) noexcept
         : facts_(&facts), name_(facts.behavior) {}
 
-    [[nodiscard]] constexpr borg::status state() const noexcept { return status_; }
+    [[nodiscard]] constexpr borg::status status() const noexcept { return status_; }
+    [[deprecated("the status is status()")]] [[nodiscard]] constexpr borg::status state() const noexcept {
+        return status_;
+    }
     [[nodiscard]] constexpr bool failed() const noexcept { return failed_; }
     [[nodiscard]] constexpr std::string_view name() const noexcept { return name_; }
     [[nodiscard]] constexpr std::string_view behavior_name() const noexcept { return facts_->behavior; }
