@@ -1,0 +1,87 @@
+# tests/headers: every public header compiles alone. For each header under
+# include/borg/ outside include/borg/detail/ (found by a glob when CMake
+# configures; a new header re-runs the configure step and gets its test),
+# header_alone.cpp includes it and nothing else, twice, and is compiled
+# with the project's warnings (-fsyntax-only):
+#   headers.<path>                  e.g. headers.body/serial_port.hpp
+#
+# The compiler matrix: BORG_COMPILER_MATRIX lists further compilers (e.g.
+# "g++-11;clang++-15;clang++-16"), each checked in every C++ standard of
+# BORG_MATRIX_STANDARDS (20;23 by default), with -Werror added:
+#   matrix.<compiler>.c++<std>.headers.<path>   the same check
+#   matrix.<compiler>.c++<std>.walk_and_grab    examples/walk_and_grab compiled
+#                                               (-O2, to an object file) with the
+#                                               header borg-gen made for it
+# (label matrix; the example needs BORG_BUILD_EXAMPLES and the built example's
+# generated header).
+
+set(BORG_COMPILER_MATRIX "" CACHE STRING
+  "Further compilers that compile every public header alone and examples/walk_and_grab (tests matrix.*)")
+set(BORG_MATRIX_STANDARDS "20;23" CACHE STRING "C++ standards of the compiler matrix")
+
+file(GLOB_RECURSE borg_public_headers CONFIGURE_DEPENDS
+  RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/borg/*.hpp)
+list(FILTER borg_public_headers EXCLUDE REGEX "^borg/detail/")
+list(SORT borg_public_headers)
+if(NOT borg_public_headers)
+  message(FATAL_ERROR "tests/headers: no public header found under ${PROJECT_SOURCE_DIR}/include/borg")
+endif()
+
+# Boost's headers, unless the compiler searches that directory anyway
+# (`-isystem /usr/include` would break libstdc++'s #include_next).
+set(borg_hdr_boost_dirs "")
+if(TARGET Boost::headers)
+  get_target_property(borg_hdr_boost_dirs Boost::headers INTERFACE_INCLUDE_DIRECTORIES)
+endif()
+if(NOT borg_hdr_boost_dirs)
+  set(borg_hdr_boost_dirs ${Boost_INCLUDE_DIRS})
+endif()
+set(borg_hdr_include_flags -I${PROJECT_SOURCE_DIR}/include)
+foreach(dir IN LISTS borg_hdr_boost_dirs)
+  if(NOT dir IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
+    list(APPEND borg_hdr_include_flags -isystem ${dir})
+  endif()
+endforeach()
+
+set(borg_header_alone ${CMAKE_CURRENT_SOURCE_DIR}/header_alone.cpp)
+
+# borg_add_header_tests(<prefix> <compiler> <std> <labels> <flags...>)
+function(borg_add_header_tests prefix compiler std labels)
+  foreach(header IN LISTS borg_public_headers)
+    string(REGEX REPLACE "^borg/" "" name "${header}")
+    add_test(NAME ${prefix}${name}
+      COMMAND ${compiler} -std=c++${std} -fsyntax-only ${ARGN} ${borg_hdr_include_flags}
+              "-DBORG_HEADER=<${header}>" ${borg_header_alone})
+    set_tests_properties(${prefix}${name} PROPERTIES LABELS "${labels}")
+  endforeach()
+endfunction()
+
+borg_add_header_tests(headers. ${CMAKE_CXX_COMPILER} ${CMAKE_CXX_STANDARD} headers ${BORG_WARNINGS})
+
+# ---------------------------------------------------------------- the matrix
+set(borg_matrix_warnings ${BORG_WARNINGS})
+if(NOT "-Werror" IN_LIST borg_matrix_warnings)
+  list(APPEND borg_matrix_warnings -Werror)
+endif()
+foreach(compiler IN LISTS BORG_COMPILER_MATRIX)
+  find_program(borg_matrix_path_${compiler} NAMES ${compiler} NO_CACHE)
+  if(NOT borg_matrix_path_${compiler})
+    message(FATAL_ERROR "BORG_COMPILER_MATRIX: compiler '${compiler}' not found (install it, or remove it from the list)")
+  endif()
+  set(path ${borg_matrix_path_${compiler}})
+  foreach(std IN LISTS BORG_MATRIX_STANDARDS)
+    set(prefix matrix.${compiler}.c++${std})
+    borg_add_header_tests(${prefix}.headers. ${path} ${std} "matrix;headers" ${borg_matrix_warnings})
+    if(TARGET walk_and_grab)
+      # The example as its own build compiles it, with this compiler and
+      # standard; the header is the one borg-gen wrote for the example.
+      get_target_property(example_dir walk_and_grab SOURCE_DIR)
+      get_target_property(example_bin walk_and_grab BINARY_DIR)
+      add_test(NAME ${prefix}.walk_and_grab
+        COMMAND ${path} -std=c++${std} -O2 -c ${borg_matrix_warnings} ${borg_hdr_include_flags}
+                -I${example_bin}/borg_generated/walk_and_grab
+                ${example_dir}/main.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/${prefix}.walk_and_grab.o)
+      set_tests_properties(${prefix}.walk_and_grab PROPERTIES LABELS "matrix;examples")
+    endif()
+  endforeach()
+endforeach()
