@@ -39,3 +39,36 @@ add_test(NAME borg_gen_cli
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/cli
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cli.cmake)
 set_tests_properties(borg_gen_cli PROPERTIES LABELS generator)
+
+# Names that look dangerous but are allowed (next to macros, keywords,
+# std/boost/borg, the header's own names) and descriptions with every awkward
+# character: the header compiles warning-free with g++ and clang, in strict
+# and GNU modes, after the headers that define those macros, and runs.
+find_program(BORG_TEST_GXX NAMES g++ REQUIRED)
+find_program(BORG_TEST_CLANGXX NAMES clang++ REQUIRED)
+add_test(NAME generator.hostile_names
+  COMMAND ${CMAKE_COMMAND}
+    -DBORG_GEN=$<TARGET_FILE:borg-gen>
+    -DCONFIG=${CMAKE_CURRENT_SOURCE_DIR}/hostile_names.config
+    -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/hostile_names.cpp
+    -DINCLUDE=${PROJECT_SOURCE_DIR}/include
+    "-DCOMPILERS=${BORG_TEST_GXX}|${BORG_TEST_CLANGXX}"
+    "-DSTDS=c++20|gnu++20|gnu++2b"
+    -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hostile_names
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile_names.cmake)
+set_tests_properties(generator.hostile_names PROPERTIES LABELS generator)
+
+# borg-gen's list of macros (generator/src/macro_names.inc) holds every macro
+# the compiler of this build defines with the standard library and borg's
+# headers, in each -std mode: a new header or compiler cannot reopen the hole.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME generator.macro_names
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/update-macro-names --check
+    --compiler ${CMAKE_CXX_COMPILER} --std c++20 --std c++23 --std gnu++20 --std gnu++23)
+set_tests_properties(generator.macro_names PROPERTIES LABELS generator)
+# ... and the check fails, naming the macro, when one is missing.
+add_test(NAME generator.macro_names_missing
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/update-macro-names --check
+    --compiler ${CMAKE_CXX_COMPILER} --std gnu++20 --without EOF --without linux)
+set_tests_properties(generator.macro_names_missing PROPERTIES LABELS generator
+  PASS_REGULAR_EXPRESSION "2 macros of [^\n]* are missing from generator/src/macro_names.inc[^\n]*\n  EOF \\(standard_library\\)\n  linux \\(gnu_mode\\)\n")

@@ -1147,6 +1147,202 @@ timeout = 3.0
     }
 }
 
+// ============================================================ names of the generated header
+
+TEST_SUITE("names the generated header relies on") {
+    TEST_CASE("a name that would hide namespace std, boost or borg") {
+        expect_errors(R"~(
+[types]
+borg = ["a"]
+[memory]
+std = "bool"
+[std]
+postcondition = "True"
+[boost]
+postcondition = "True"
+[b]
+params = { borg = "int" }
+postcondition = "True"
+implementations = ["boost"]
+[c]
+postcondition = "True"
+[c.implementations.c_1]
+children = [ { name = "std", behavior = "b" } ]
+)~",
+                      {{2, 1, "enumeration name 'borg' is the name of namespace borg, which it would hide in the generated header"},
+                       {4, 1, "memory key 'std' becomes the C++ name 'std', which is the name of namespace std, which it would hide"},
+                       {5, 2, "behavior name 'std' is the name of namespace std, which it would hide in the generated header"},
+                       {7, 2, "behavior name 'boost' is the name of namespace boost"},
+                       {10, 12, "parameter name 'borg' is the name of namespace borg"},
+                       {12, 20, "implementation name 'boost' is the name of namespace boost"},
+                       {16, 23, "child name 'std' is the name of namespace std"}});
+    }
+
+    TEST_CASE("a behavior named like a member of every behavior's struct") {
+        expect_errors(R"~(
+[name]
+postcondition = "True"
+[description]
+postcondition = "True"
+[reward]
+postcondition = "True"
+[implementations]
+postcondition = "True"
+[timeout]
+postcondition = "True"
+)~",
+                      {{1, 2, "behavior name 'name' is a member of every behavior's struct (name, description, params_type, "
+                              "memory_schema, self, postcondition, exceptions, timeout, selector, reward, retry_next, "
+                              "implementations); a struct cannot have a member of its own name"},
+                       {3, 2, "behavior name 'description' is a member of every behavior's struct"},
+                       {5, 2, "behavior name 'reward' is a member of every behavior's struct"},
+                       {7, 2, "behavior name 'implementations' is a member of every behavior's struct"},
+                       {9, 2, "behavior name 'timeout' is a member of every behavior's struct"}});
+    }
+
+    TEST_CASE("a memory key named like a member of every key's struct") {
+        expect_errors(R"~(
+[memory]
+type  = "int"
+index = "int"
+name  = "string"
+"a.b" = "bool"
+a_b_c = "bool"
+freshness = "float"
+)~",
+                      {{2, 1, "memory key 'type' becomes the C++ name 'type', a member of every memory key's struct "
+                              "(name, type, freshness, index); a struct cannot have a member of its own name"},
+                       {3, 1, "memory key 'index' becomes the C++ name 'index', a member of every memory key's struct"},
+                       {4, 1, "memory key 'name' becomes the C++ name 'name', a member of every memory key's struct"},
+                       {7, 13, "'freshness' in [memory] is the default freshness of the keys, a number of seconds "
+                               "(freshness = 5.0); a memory key cannot be named 'freshness'"}});
+    }
+
+    TEST_CASE("a parameter named like its own struct") {
+        expect_errors(R"~(
+[b]
+params = { b_params = "int", c_params = "int" }
+postcondition = "True"
+)~",
+                      {{2, 12, "parameter name 'b_params' is the name of the struct it is a member of, the parameters "
+                               "of behavior 'b'; a struct cannot have a member of its own name"}});
+    }
+
+    TEST_CASE("names of the namespace: children, the namespace itself") {
+        borg::gen::generate_options options;
+        options.namespace_name = "robot::arm";
+        expect_errors_in(config_text(R"~(
+[children]
+postcondition = "True"
+[robot]
+postcondition = "True"
+[b]
+postcondition = "True"
+implementations = ["arm"]
+[c]
+postcondition = "True"
+[types]
+c_params = ["x"]
+)~"),
+                         {{1, 2, "the C++ name 'children' of behavior 'children' clashes with the namespace of the children as values"},
+                          {3, 2, "the C++ name 'robot' of behavior 'robot' clashes with the generated namespace 'robot' (--namespace robot::arm)"},
+                          {7, 20, "the C++ name 'arm' of implementation 'arm' of behavior 'b' clashes with the generated namespace 'arm'"},
+                          {8, 2, "the C++ name 'c_params' of the parameters of behavior 'c' clashes with enumeration 'c_params'"}},
+                         options);
+    }
+
+    TEST_CASE("macros of the standard library, the system headers, the compilers and borg") {
+        expect_errors(R"~(
+[INT64_MAX]
+postcondition = "True"
+[WEOF]
+postcondition = "True"
+[BORG_ENTRY]
+postcondition = "True"
+[UINT8_C]
+postcondition = "True"
+[errno]
+postcondition = "True"
+[EOF]
+postcondition = "True"
+[b]
+params = { SIZE_MAX = "int", NAN = "float", BOOST_PP_X = "int" }
+postcondition = "True"
+implementations = ["math_errhandling", "linux", "st_mtime", "BORG_MINE"]
+[types]
+NULL = ["a"]
+[memory]
+"stdin" = "bool"
+"unix.x" = "bool"
+)~",
+                      {{1, 2, "behavior name 'INT64_MAX' is a macro of the C and C++ standard library headers"},
+                       {3, 2, "behavior name 'WEOF' is a macro of the C and C++ standard library headers"},
+                       {5, 2, "behavior name 'BORG_ENTRY' is in the prefix BORG_, which borg's headers keep for their macros"},
+                       {7, 2, "behavior name 'UINT8_C' is a macro of the C and C++ standard library headers"},
+                       {9, 2, "behavior name 'errno' is a macro of the C and C++ standard library headers"},
+                       {11, 2, "behavior name 'EOF' is a macro"},
+                       {14, 12, "parameter name 'SIZE_MAX' is a macro"},
+                       {14, 30, "parameter name 'NAN' is a macro"},
+                       {14, 45, "parameter name 'BOOST_PP_X' is in the prefix BOOST_, which Boost's headers keep for their macros"},
+                       {16, 20, "implementation name 'math_errhandling' is a macro of the C and C++ standard library headers"},
+                       {16, 40, "implementation name 'linux' is a macro g++ and clang predefine with -std=gnu++20 and gnu++23 (CMake's default)"},
+                       {16, 49, "implementation name 'st_mtime' is a macro of the system headers that borg's headers include"},
+                       {16, 61, "implementation name 'BORG_MINE' is in the prefix BORG_"},
+                       {18, 1, "enumeration name 'NULL' is a macro"},
+                       {20, 1, "memory key 'stdin' becomes the C++ name 'stdin', which is a macro"}});
+    }
+
+    TEST_CASE("a keyword of the GNU modes") {
+        expect_errors(R"~(
+[typeof]
+postcondition = "True"
+)~",
+                      {{1, 2, "behavior name 'typeof' is a C++ keyword"}});
+    }
+
+    TEST_CASE("enumeration members that stay reserved or in a macro prefix") {
+        expect_errors(R"~(
+[types]
+e = ["__x", "_Upper", "a__b", "BORG_X", "BOOST_Y", "_lower", "x__"]
+)~",
+                      {{2, 6, "member '__x' of enumeration 'e' becomes the C++ name '__x', which is reserved in C++"},
+                       {2, 13, "member '_Upper' of enumeration 'e' becomes the C++ name '_Upper', which is reserved in C++"},
+                       {2, 23, "member 'a__b' of enumeration 'e' becomes the C++ name 'a__b', which is reserved"},
+                       {2, 31, "member 'BORG_X' of enumeration 'e' becomes the C++ name 'BORG_X', which is in the prefix BORG_"},
+                       {2, 41, "member 'BOOST_Y' of enumeration 'e' becomes the C++ name 'BOOST_Y', which is in the prefix BOOST_"},
+                       {2, 62, "member 'x__' of enumeration 'e' becomes the C++ name 'x__', which is reserved"}});
+        // "a b" and "a  b" are distinct members but "a-_b" becomes a__b.
+        expect_errors(R"~(
+[types]
+e = ["a _b"]
+)~",
+                      {{2, 6, "member 'a _b' of enumeration 'e' becomes the C++ name 'a__b', which is reserved in C++"}});
+    }
+
+    TEST_CASE("members that are keywords or macros get a trailing '_', which may clash") {
+        expect_errors(R"~(
+[types]
+e = ["NULL", "NULL_", "linux", "class"]
+)~",
+                      {{2, 14, "members 'NULL' and 'NULL_' of enumeration 'e' both become the C++ name 'NULL_'"}});
+    }
+
+    TEST_CASE("a key's options under a table of keys") {
+        expect_errors(R"~(
+[memory.robot]
+type      = "int"
+freshness = 0.5
+[memory]
+"cup.visible".type = "bool"
+"cup.visible".freshness = 0.5
+)~",
+                      {{3, 13, "'robot.freshness' is read as a memory key: under [memory.robot] or a dotted key, each "
+                               "name is a key; a key's options go in an inline table, robot = { type = \"...\", "
+                               "freshness = ... }"},
+                       {6, 27, "'cup.visible.freshness' is read as a memory key"}});
+    }
+}
+
 // ============================================================ containment
 
 TEST_SUITE("containment") {
@@ -1802,6 +1998,79 @@ stop_on_exception = true
     TEST_CASE("every selector") {
         for (const char* s : {"interval_estimation", "ucb1", "thompson", "epsilon_greedy", "round_robin", "fixed"})
             expect_ok_in(std::string("[b]\npostcondition = \"True\"\nselector = \"") + s + "\"\ntimeout = 0.5\n");
+    }
+
+    TEST_CASE("memory keys named like the keys of a behavior, and bare dotted keys") {
+        expect_ok(R"~(
+[memory]
+timeout         = "float"
+params          = "bool"
+postcondition   = "bool"
+exception       = "bool"
+exceptions      = "int"
+implementations = "bool"
+robot.type      = "int"
+robot.name      = { type = "string", capacity = 8 }
+[types]
+timeout = ["short", "long"]
+[b]
+postcondition = "m.isnow(timeout > 1.0 and params and postcondition and exception and exceptions > 1 and implementations)"
+exception     = "m.isnow(robot.type == 3 and robot.name == 'r2')"
+)~");
+    }
+
+    TEST_CASE("names next to the generated ones, macros and keywords") {
+        expect_ok(R"~(
+[types]
+color = ["NULL", "linux", "class", "EOF", "std", "typeof"]
+[memory]
+type_ = "bool"
+std_  = "bool"
+keys  = "bool"
+[linux_x]
+params = { name = "int", type = "int", index = "color", timeout = "float", std_ = "bool" }
+postcondition = "m.isnow(type_ and std_ and keys) and self.index == 'NULL'"
+implementations = ["EOF_", "errno_1", "unix_1"]
+[name_]
+postcondition = "True"
+[main]
+postcondition = "True"
+[main.implementations.main_1]
+children = [ { name = "type", behavior = "name_" }, { name = "index", behavior = "name_", precondition = "type.finished()" } ]
+)~");
+    }
+
+    TEST_CASE("a description with every awkward character stays in its comment") {
+        const std::string text = config_text(R"~(
+[b]
+description = "one\ntwo ends in a backslash \\\nthree\rfour \u0000 ??/ ??= \u202E\t\u0007 caf\u00e9\r\n\\"
+postcondition = "True"
+[b.implementations.b_1]
+description = "x\\"
+children = [ { name = "grab", behavior = "c" } ]
+[c]
+postcondition = "True"
+)~");
+        const borg::gen::generate_result r = borg::gen::generate(std::string(file_name), text);
+        INFO("errors:\n", r.errors);
+        REQUIRE(r.ok());
+        INFO("header:\n", r.header);
+        CHECK(r.header.find("/// one\n/// \"two ends in a backslash \\\"\n/// three\n/// four   ?\\?/ ?\\?= <U+202E>   caf\xC3\xA9\n"
+                            "/// \"\\\"\nstruct b {\n") != std::string::npos);
+        // The text itself is kept whole, with its NUL.
+        CHECK(r.header.find("description = std::string_view{\"one\\ntwo ends in a backslash \\\\\\nthree\\rfour \\000 "
+                            "\\?\\?/ \\?\\?= \\342\\200\\256\\t\\007 caf\xC3\xA9\\r\\n\\\\\", 65};") != std::string::npos);
+        // No line but a comment holds a character a compiler would take badly.
+        for (const std::string& line : lines_of(r.header)) {
+            CAPTURE(line);
+            CHECK(line.find('\r') == std::string::npos);
+            CHECK(line.find('\0') == std::string::npos);
+            CHECK(line.find("\xE2\x80\xAE") == std::string::npos);
+            if (!line.empty()) CHECK(line.back() != '\\');
+        }
+        // The children as values.
+        CHECK(r.header.find("namespace children {\n\nnamespace b_1 {\ninline constexpr borg::expr::child_ref<\"grab\"> grab{};\n"
+                            "}  // namespace b_1\n\n}  // namespace children\n") != std::string::npos);
     }
 
     TEST_CASE("a diamond is not a cycle") {
