@@ -29,6 +29,7 @@ endfunction()
 
 add_subdirectory(generator)
 add_subdirectory(generator_errors)
+add_subdirectory(random_configs)
 add_subdirectory(conditions)
 add_subdirectory(runtime)
 add_subdirectory(footprint)
