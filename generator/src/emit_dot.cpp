@@ -4,6 +4,8 @@ namespace borg::gen {
 
 namespace {
 
+/// Text in a quoted Graphviz label: quotes and backslashes escaped, a line
+/// break as \n, other control characters (a NUL, a lone \r) as spaces.
 std::string dot_escape(const std::string& s) {
     std::string out;
     for (char c : s) {
@@ -12,7 +14,8 @@ std::string dot_escape(const std::string& s) {
             out += "\\n";
             continue;
         }
-        out += c;
+        const auto u = static_cast<unsigned char>(c);
+        out += u < 0x20 || u == 0x7f ? ' ' : c;
     }
     return out;
 }
