@@ -73,7 +73,7 @@ public:
     using params_type = typename B::params_type;
     static constexpr std::size_t child_count = child_count_v<I>;
 
-    constexpr implementation_context(behavior_instance<B>& self, implementation_state<I>& state, RT& rt) noexcept
+    constexpr implementation_context(behavior_instance<B>& self, detail::implementation_state<I>& state, RT& rt) noexcept
         : self_(self), state_(state), rt_(rt) {}
 
     // ------------------------------------------------------------ this behavior
@@ -122,7 +122,7 @@ public:
     [[nodiscard]] constexpr auto child() noexcept {
         static_assert(implementation_has_child<B, I, Name>::value);
         constexpr std::size_t k = child_index<I, Name>();
-        auto& instance = child_at<k>(state_.children);
+        auto& instance = detail::child_at<k>(state_.children);
         using C = typename std::remove_reference_t<decltype(instance)>::behavior;
         return child_handle<C, RT>{instance, rt_};
     }
@@ -168,7 +168,7 @@ private:
     }
 
     behavior_instance<B>& self_;
-    implementation_state<I>& state_;
+    detail::implementation_state<I>& state_;
     RT& rt_;
 };
 

@@ -152,7 +152,7 @@ public:
         return found;
     }
 
-    // ------------------------------------------------------------ what instances use
+    // ------------------------------------------------------------ what implementations and the caller use
 
     [[nodiscard]] constexpr memory_type& memory() noexcept { return memory_; }
     [[nodiscard]] constexpr const memory_type& memory() const noexcept { return memory_; }
@@ -165,34 +165,34 @@ public:
 
     /// The selector of behavior B (shared by all its instances).
     template <class B>
+    /// The observer, e.g. a trace_recorder to read the events from.
     [[nodiscard]] constexpr auto& selector() noexcept {
+    [[nodiscard]] constexpr const Observer& observer() const noexcept { return observer_; }
         return static_cast<selector_slot<B>&>(selectors_).selector;
     }
     /// The same, named by an object of B's declaration: `exec.selector(robot::goto_location{})`
     /// (no `.template` where the executive's type depends on a template parameter).
     template <class B>
     [[nodiscard]] constexpr auto& selector(const B&) noexcept {
-        static_assert(list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
+        static_assert(detail::list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
         return selector<B>();
     }
     template <class B>
     [[nodiscard]] constexpr const auto& selector(const B&) const noexcept {
-        static_assert(list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
+        static_assert(detail::list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
         return static_cast<const selector_slot<B>&>(selectors_).selector;
     }
-
-    [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
 
     /// Calls f(behavior_name, implementation_names, selector) for each behavior of the graph.
     template <class F>
     void for_each_selector(F&& f) {
-        for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) {
+        detail::for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) {
             f(B::name, behavior_instance<B>::implementation_names(), selector<B>());
         });
     }
     template <class F>
     void for_each_selector(F&& f) const {
-        for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) {
+        detail::for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) {
             f(B::name, behavior_instance<B>::implementation_names(),
               static_cast<const selector_slot<B>&>(selectors_).selector);
         });
@@ -211,7 +211,7 @@ public:
     }
 
     /// Tells the observer what happened to `instance`.
-    constexpr void report(trace_event::kind_t kind, const instance_core& instance, std::string_view detail) noexcept {
+    constexpr void report(trace_event::kind_t kind, const detail::instance_core& instance, std::string_view detail) noexcept {
         if constexpr (trace_observer<Observer>) {
             observer_.on_event({kind, memory_.now(), instance.id(), instance.name(), instance.behavior_name(),
                                 instance.implementation_name(), detail});
@@ -219,19 +219,26 @@ public:
     }
 
 private:
+    // What only the instances call: the rare paths report through
+    // instance_core, a parent numbers its children as it builds them.
+    friend class detail::instance_core;
+    template <class>
+    friend class borg::behavior_instance;
+
     constexpr void report_executive(trace_event::kind_t kind, std::string_view detail) noexcept {
         if constexpr (trace_observer<Observer>) observer_.on_event({kind, memory_.now(), 0, "executive", Root::name, {}, detail});
     }
 
     template <class B>
     static instance_info info_of(const behavior_instance<B>& i, std::size_t depth) noexcept {
+    [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
         return {i.name(), B::name, i.implementation_name(), i.status(), i.failed(), depth, i.id(),
                 {i.reasons().begin(), i.reasons().size()}};
     }
 
     /// Gives every m.wasever query of the graph its latch.
     void watch_all() noexcept {
-        for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) { watch_behavior<B>(); });
+        detail::for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) { watch_behavior<B>(); });
     }
     template <class B>
     void watch_behavior() noexcept {

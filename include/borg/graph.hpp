@@ -14,6 +14,7 @@
 #include "borg/behavior_declaration.hpp"
 #include "borg/expr/wasever_nodes.hpp"
 #include "borg/fixed_string.hpp"
+#include "borg/detail/type_list_operations.hpp"
 #include "borg/type_list.hpp"
 #include "borg/detail/unqualified.hpp"
 
@@ -195,23 +196,23 @@ template <class Tuple>
 struct precondition_wasever;
 template <class... C>
 struct precondition_wasever<boost::hana::tuple<C...>> {
-    using type = expr::concat_t<expr::wasever_nodes_t<decltype(std::declval<C>().precondition.expression)>...>;
+    using type = concat_t<expr::wasever_nodes_t<decltype(std::declval<C>().precondition.expression)>...>;
 };
 template <class Impls>
 struct implementations_wasever;
 template <class... I>
 struct implementations_wasever<type_list<I...>> {
-    using type = expr::concat_t<typename precondition_wasever<children_tuple_t<I>>::type...>;
+    using type = concat_t<typename precondition_wasever<children_tuple_t<I>>::type...>;
 };
 template <class Tuple>
 struct exceptions_wasever;
 template <class... E>
 struct exceptions_wasever<const boost::hana::tuple<E...>> {  // B::exceptions, a constexpr member
-    using type = expr::concat_t<expr::wasever_nodes_t<typename E::expression_type>...>;
+    using type = concat_t<expr::wasever_nodes_t<typename E::expression_type>...>;
 };
 template <class B>
 struct behavior_wasever {
-    using type = expr::concat_t<expr::wasever_nodes_t<typename decltype(B::postcondition)::expression_type>,
+    using type = concat_t<expr::wasever_nodes_t<typename decltype(B::postcondition)::expression_type>,
                                 typename exceptions_wasever<decltype(B::exceptions)>::type,
                                 typename implementations_wasever<typename B::implementations>::type>;
 };
@@ -219,7 +220,7 @@ template <class Behaviors>
 struct graph_wasever;
 template <class... B>
 struct graph_wasever<type_list<B...>> {
-    using type = expr::concat_t<typename behavior_wasever<B>::type...>;
+    using type = concat_t<typename behavior_wasever<B>::type...>;
 };
 }  // namespace detail
 

@@ -25,184 +25,28 @@
 #include <type_traits>
 #include <utility>
 
-#include <boost/hana/at.hpp>
 #include <boost/hana/length.hpp>
 
-#include "borg/detail/child_slots.hpp"
 #include "borg/attributes.hpp"
-#include "borg/expr/reads_parameter.hpp"
-#include "borg/graph.hpp"
 #include "borg/detail/implementation_hooks.hpp"
+#include "borg/detail/implementation_state.hpp"
 #include "borg/detail/implementation_storage.hpp"
 #include "borg/detail/instance_core.hpp"
+#include "borg/detail/instance_environment.hpp"
+#include "borg/detail/type_list_operations.hpp"
+#include "borg/detail/unqualified.hpp"
+#include "borg/graph.hpp"
 #include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
 #include "borg/trace.hpp"
-#include "borg/detail/unqualified.hpp"
 
 namespace borg {
-
-template <class Behavior>
-class behavior_instance;
 
 template <class B, class I, class RT>
 class implementation_context;
 
-namespace detail {
-template <class Implementations>
-struct any_may_have_on_start;
-template <class... I>
-struct any_may_have_on_start<type_list<I...>> : std::bool_constant<(may_have_on_start_v<typename I::type> || ...)> {};
-template <class Implementations>
-struct any_may_have_on_stop;
-template <class... I>
-struct any_may_have_on_stop<type_list<I...>> : std::bool_constant<(may_have_on_stop_v<typename I::type> || ...)> {};
-
-template <class Implementations>
-struct any_has_children;
-template <class... I>
-struct any_has_children<type_list<I...>> : std::bool_constant<((child_count_v<I> != 0) || ...)> {};
-
-/// A selector of type S as the shared rare paths call it: one pair of
-/// functions per selector type, whatever the number of behaviors using it.
-template <class S>
-struct erased_selector {
-    static std::size_t choose(void* s, std::uint64_t excluded) noexcept { return static_cast<S*>(s)->choose(excluded); }
-    static void record(void* s, std::size_t i, const select::outcome& o) noexcept {
-        static_cast<S*>(s)->record(i, o);
-    }
-};
-
-template <class List>
-struct instances_of;
-template <class... C>
-struct instances_of<type_list<C...>> {
-    using type = child_slots<behavior_instance<C>...>;
-};
-}  // namespace detail
-
-/// The running state of implementation I: the user's object and the
-/// instances of its children.
-template <class I>
-struct implementation_state {
-    using declaration = I;
-    // An aggregate, without a constructor of its own to compile per
-    // implementation: implementation_storage::build makes it with `{}`, member by member,
-    // rather than value-initializing it (which would first zero all of its
-    // bytes, the whole subtree of instances below it, at every start).
-    typename I::type implementation{};
-    typename detail::instances_of<child_behaviors_t<I>>::type children{};
-};
-
-namespace detail {
-/// What a condition that reads only memory sees: the memory's keys and
-/// latches. One type per memory type, so that all behaviors with the same
-/// such condition share its code; instance_environment is one, and more.
-template <class Memory>
-struct memory_environment {
-    const Memory& memory;
-
-    template <class Key>
-    [[nodiscard]] BORG_INLINE constexpr auto read() const noexcept {
-        return memory.template read<Key>();
-    }
-    template <class Key>
-    [[nodiscard]] BORG_INLINE constexpr auto read_fresh() const noexcept {
-        return memory.template read_fresh<Key>();
-    }
-    template <class Key>
-    [[nodiscard]] BORG_INLINE constexpr bool fresh() const noexcept {
-        return memory.template fresh<Key>();
-    }
-    template <class Q>
-    [[nodiscard]] BORG_INLINE constexpr bool wasever(const Q& q) const noexcept {
-        return memory.wasever(q);
-    }
-};
-}  // namespace detail
-
-/// What a condition sees while it is evaluated for an instance of B running
-/// implementation I: the memory, B's parameters, and I's children.
-template <class Memory, class B, class I>
-struct instance_environment : detail::memory_environment<Memory> {
-    using memory_type = Memory;
-    const typename B::params_type& parameters;
-    const implementation_state<I>& state;
-
-    [[nodiscard]] constexpr const typename B::params_type& params() const noexcept { return parameters; }
-
-    template <fixed_string Name>
-    [[nodiscard]] constexpr expr::child_state child() const noexcept {
-        static_assert(implementation_has_child<B, I, Name>::value);
-        if constexpr (child_index<I, Name>() != no_such_child) {
-            return child_at<child_index<I, Name>()>(state.children).child_state();
-        } else {
-            return {};
-        }
-    }
-    /// One question of child(): whether the child is finished, failed or
-    /// running, read from its status alone (what a condition's child status asks).
-    template <fixed_string Name, expr::child_query Query>
-    [[nodiscard]] BORG_INLINE constexpr bool child_is() const noexcept {
-        static_assert(implementation_has_child<B, I, Name>::value);
-        if constexpr (child_index<I, Name>() != no_such_child) {
-            const instance_core& c = child_at<child_index<I, Name>()>(state.children);
-            if constexpr (Query == expr::child_query::finished) return c.status() == status::finished;
-            else if constexpr (Query == expr::child_query::failed) return c.failed();
-            else return c.status() == status::running;
-        } else {
-            return false;
-        }
-    }
-};
-
-/// The K-th child declaration of implementation I, as a constant: read in
-/// the tick without a call (hana::at_c is evaluated once, at compile time).
-template <class I, std::size_t K>
-inline constexpr const auto& child_declaration_v = boost::hana::at_c<K>(children_of<I>());
-
-/// The instance type of the K-th child of implementation I, and its slot in
-/// implementation_state<I>::children. The tick reaches a child by a cast to
-/// its slot, a type, rather than through child_at, a function that would be
-/// compiled once per child.
-template <class I, std::size_t K>
-using child_instance_t = behavior_instance<type_at_t<child_behaviors_t<I>, K>>;
-template <class I, std::size_t K>
-using child_slot_t = child_slot<K, child_instance_t<I, K>>;
-
-/// The K-th exception of behavior B, as a constant.
-template <class B, std::size_t K>
-inline constexpr const auto& exception_v = boost::hana::at_c<K>(B::exceptions);
-
-namespace detail {
-/// condition_env_t's answer: one class per answer, not a std::conditional_t
-/// per behavior and condition.
-template <bool MemoryAlone>
-struct condition_env_of {
-    template <class Env>
-    using type = const memory_environment<typename Env::memory_type>&;
-};
-template <>
-struct condition_env_of<false> {
-    template <class Env>
-    using type = const Env&;
-};
-}  // namespace detail
-
-/// What `condition` is evaluated on, given the environment Env of an
-/// instance: its memory part alone when it reads neither a parameter nor a
-/// child, so that all behaviors with the same condition share its code;
-/// else Env (an instance_environment: its memory_type is the Memory). The
-/// tick evaluates `c.holds(static_cast<condition_env_t<Env, C>>(env))`: a
-/// cast to a base, not a function, so that nothing is compiled per behavior
-/// and condition to choose.
-template <class Env, class Condition>
-using condition_env_t = typename detail::condition_env_of<
-    !expr::reads_parameter_v<typename detail::unqualified_t<Condition>::expression_type> &&
-    !expr::reads_child_status_v<typename detail::unqualified_t<Condition>::expression_type>>::template type<Env>;
-
 template <class Behavior>
-class behavior_instance : public instance_core {
+class behavior_instance : public detail::instance_core {
     // A parent starts, stops and names its children through the rare paths
     // of instance_core directly, with the child's steps.
     template <class>
@@ -221,7 +65,7 @@ public:
     /// The timeout, each exception, and up to four set_failed reasons.
     using reasons_type = failure_list<exception_count + 5>;
 
-    constexpr behavior_instance() noexcept : instance_core(behavior_facts_v<Behavior>) {}
+    constexpr behavior_instance() noexcept : instance_core(detail::behavior_facts_v<Behavior>) {}
     behavior_instance(const behavior_instance&) = delete;
     behavior_instance& operator=(const behavior_instance&) = delete;
 
@@ -232,7 +76,7 @@ public:
     [[nodiscard]] constexpr const params_type& params() const noexcept { return params_; }
     [[nodiscard]] static constexpr const std::array<std::string_view, implementation_count>&
     implementation_names() noexcept {
-        return implementation_names_v<Behavior>;
+        return detail::implementation_names_v<Behavior>;
     }
 
     // ------------------------------------------------------------ what the parent does
@@ -281,7 +125,7 @@ public:
     template <class RT>
     void tick(RT& rt) {
         if constexpr (implementation_count == 1)  // running: the one implementation is alive
-            tick_running(rt, state_.template at<0>(), std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{},
+            tick_running(rt, state_.template at<0>(), std::make_index_sequence<child_count_v<detail::type_at_t<implementations, 0>>>{},
                          std::make_index_sequence<exception_count>{});
         else
             with_implementation([&](auto& st) {
@@ -302,17 +146,17 @@ public:
 
     /// The state of the running implementation, if it is I.
     template <class I>
-    [[nodiscard]] implementation_state<I>* state_of() noexcept {
-        constexpr std::size_t k = index_of_v<implementations, I>;
+    [[nodiscard]] detail::implementation_state<I>* state_of() noexcept {
+        constexpr std::size_t k = detail::index_of_v<implementations, I>;
         return alive_ && implementation_ == k ? &state_.template at<k>() : nullptr;
     }
 
 private:
-    using storage_type = typename detail::storage_for<implementation_state, implementations>::type;
+    using storage_type = typename detail::storage_for<detail::implementation_state, implementations>::type;
 
     /// B's steps for the shared rare paths, and where B's selector is.
     template <class RT>
-    static behavior_access<RT> access(RT& rt) noexcept {
+    static detail::behavior_access<RT> access(RT& rt) noexcept {
         return {&steps<RT>, &rt.template selector<Behavior>()};
     }
 
@@ -327,7 +171,7 @@ private:
         // one implementation: no dispatch, and one function fewer per behavior
         if constexpr (implementation_count == 1)
             init_children(rt, i.state_.template build<0>(),
-                          std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{});
+                          std::make_index_sequence<child_count_v<detail::type_at_t<implementations, 0>>>{});
         else
             i.emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
     }
@@ -339,7 +183,7 @@ private:
         auto& i = static_cast<behavior_instance&>(core);
         i.with_implementation([&](auto& st) {
             using I = typename detail::unqualified_t<decltype(st)>::declaration;
-            if constexpr (OnStart ? may_have_on_start_v<typename I::type> : may_have_on_stop_v<typename I::type>) {
+            if constexpr (OnStart ? detail::may_have_on_start_v<typename I::type> : detail::may_have_on_stop_v<typename I::type>) {
                 implementation_context<Behavior, I, RT> ctx{i, st, rt};
                 if constexpr (OnStart) {
                     if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
@@ -361,14 +205,14 @@ private:
     // lambdas or hana::unpack (g++ compiles a lambda in a member template of
     // a class template much more slowly).
     template <class RT, class I, std::size_t... C, std::size_t... E>
-    void tick_running(RT& rt, implementation_state<I>& st, std::index_sequence<C...>, std::index_sequence<E...>) {
+    void tick_running(RT& rt, detail::implementation_state<I>& st, std::index_sequence<C...>, std::index_sequence<E...>) {
         using memory_type = detail::unqualified_t<decltype(rt.memory())>;
-        using env_type = instance_environment<memory_type, Behavior, I>;
+        using env_type = detail::instance_environment<memory_type, Behavior, I>;
         const env_type env{{rt.memory()}, params_, st};
 
         // 1. postcondition
         if (Behavior::postcondition.holds(
-                static_cast<condition_env_t<env_type, decltype(Behavior::postcondition)>>(env))) {
+                static_cast<detail::condition_env_t<env_type, decltype(Behavior::postcondition)>>(env))) {
             end_run(rt, access(rt), run_end::finished, {});
             return;
         }
@@ -378,9 +222,9 @@ private:
         }
         // 3. exceptions: each that holds sets the failed flag with its text
         bool exception = false;
-        ((exception_v<Behavior, E>.holds(
-              static_cast<condition_env_t<env_type, decltype(exception_v<Behavior, E>)>>(env))
-              ? (exception = true, set_failed(rt, failure_reason::exception, exception_v<Behavior, E>.text))
+        ((detail::exception_v<Behavior, E>.holds(
+              static_cast<detail::condition_env_t<env_type, decltype(detail::exception_v<Behavior, E>)>>(env))
+              ? (exception = true, set_failed(rt, failure_reason::exception, detail::exception_v<Behavior, E>.text))
               : void()),
          ...);
         if (exception && stop_on_exception_) {
@@ -393,20 +237,20 @@ private:
         // 4. children, in declared order: a running one is ticked; an idle
         //    one starts when its precondition holds, and is ticked if it runs
         //    (one call of each child's tick, so that it is inlined here)
-        ((static_cast<child_slot_t<I, C>&>(st.children).instance.status() == status::running ||
-                  (static_cast<child_slot_t<I, C>&>(st.children).instance.status() == status::idle &&
-                   child_declaration_v<I, C>.precondition.holds(
-                       static_cast<condition_env_t<env_type, decltype(child_declaration_v<I, C>.precondition)>>(env)) &&
+        ((static_cast<detail::child_slot_t<I, C>&>(st.children).instance.status() == status::running ||
+                  (static_cast<detail::child_slot_t<I, C>&>(st.children).instance.status() == status::idle &&
+                   detail::child_declaration_v<I, C>.precondition.holds(
+                       static_cast<detail::condition_env_t<env_type, decltype(detail::child_declaration_v<I, C>.precondition)>>(env)) &&
                    // started through the shared rare path with the child's steps;
                    // ticked if it runs (a selector may refuse to choose)
-                   (static_cast<child_slot_t<I, C>&>(st.children)
-                        .instance.start_run(rt, child_instance_t<I, C>::access(rt)),
-                    static_cast<child_slot_t<I, C>&>(st.children).instance.status() == status::running))
-              ? static_cast<child_slot_t<I, C>&>(st.children).instance.tick(rt)
+                   (static_cast<detail::child_slot_t<I, C>&>(st.children)
+                        .instance.start_run(rt, detail::child_instance_t<I, C>::access(rt)),
+                    static_cast<detail::child_slot_t<I, C>&>(st.children).instance.status() == status::running))
+              ? static_cast<detail::child_slot_t<I, C>&>(st.children).instance.tick(rt)
               : void()),
          ...);
         // 5. update
-        if constexpr (may_have_update_v<typename I::type>) {
+        if constexpr (detail::may_have_update_v<typename I::type>) {
             implementation_context<Behavior, I, RT> ctx{*this, st, rt};
             if constexpr (requires { st.implementation.update(ctx); }) st.implementation.update(ctx);
         }
@@ -419,7 +263,7 @@ private:
         if constexpr (implementation_count == 1) {  // as in emplace_chosen
             if (i.alive_)
                 stop_children_of(rt, i.state_.template at<0>(), why,
-                                 std::make_index_sequence<child_count_v<type_at_t<implementations, 0>>>{});
+                                 std::make_index_sequence<child_count_v<detail::type_at_t<implementations, 0>>>{});
         } else {
             i.stop_children_in(rt, why, std::make_index_sequence<implementation_count>{});
         }
@@ -428,15 +272,15 @@ private:
     void stop_children_in(RT& rt, std::string_view why, std::index_sequence<K...>) {
         if (!alive_) return;
         ((implementation_ == K ? stop_children_of(rt, state_.template at<K>(), why,
-                                             std::make_index_sequence<child_count_v<type_at_t<implementations, K>>>{})
+                                             std::make_index_sequence<child_count_v<detail::type_at_t<implementations, K>>>{})
                           : void()),
          ...);
     }
     template <class RT, class I, std::size_t... K>
-    static void stop_children_of([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
+    static void stop_children_of([[maybe_unused]] RT& rt, [[maybe_unused]] detail::implementation_state<I>& st,
                                  [[maybe_unused]] std::string_view why, std::index_sequence<K...>) {
         // through the shared rare path, with each child's steps
-        (static_cast<child_slot_t<I, K>&>(st.children).instance.stop_run(rt, child_instance_t<I, K>::access(rt), why),
+        (static_cast<detail::child_slot_t<I, K>&>(st.children).instance.stop_run(rt, detail::child_instance_t<I, K>::access(rt), why),
          ...);
     }
 
@@ -445,19 +289,19 @@ private:
     void emplace_implementation(RT& rt, std::index_sequence<K...>) {
         (void)((implementation_ == K
                     ? (init_children(rt, state_.template build<K>(),
-                                     std::make_index_sequence<child_count_v<type_at_t<implementations, K>>>{}),
+                                     std::make_index_sequence<child_count_v<detail::type_at_t<implementations, K>>>{}),
                        true)
                     : false) ||
                ...);
     }
     template <class RT, class I, std::size_t... C>
-    static void init_children([[maybe_unused]] RT& rt, [[maybe_unused]] implementation_state<I>& st,
+    static void init_children([[maybe_unused]] RT& rt, [[maybe_unused]] detail::implementation_state<I>& st,
                               std::index_sequence<C...>) {
         // what init() does, written here (no init compiled per child)
-        ((static_cast<child_slot_t<I, C>&>(st.children)
-              .instance.name_it(child_declaration_v<I, C>.name, child_declaration_v<I, C>.stop_on_exception,
+        ((static_cast<detail::child_slot_t<I, C>&>(st.children)
+              .instance.name_it(detail::child_declaration_v<I, C>.name, detail::child_declaration_v<I, C>.stop_on_exception,
                                 rt.next_id()),
-          static_cast<child_slot_t<I, C>&>(st.children).instance.params_ = child_declaration_v<I, C>.params),
+          static_cast<detail::child_slot_t<I, C>&>(st.children).instance.params_ = detail::child_declaration_v<I, C>.params),
          ...);
     }
 
@@ -497,7 +341,7 @@ private:
 
     /// B's steps, for the rare paths of instance_core.
     template <class RT>
-    static constexpr behavior_steps<RT> steps{
+    static constexpr detail::behavior_steps<RT> steps{
         implementation_count,
         Behavior::retry_next,
         Behavior::timeout,

@@ -41,6 +41,7 @@
 #include "borg/memory_key_argument.hpp"
 #include "borg/memory_schema.hpp"
 #include "borg/time.hpp"
+#include "borg/detail/type_list_operations.hpp"
 #include "borg/type_list.hpp"
 
 namespace borg {
@@ -148,7 +149,7 @@ public:
     /// Writes `v` to Key at time `at` (by default the time of the last tick).
     template <class Key, class V>
     constexpr write_status write(const V& v, seconds at) noexcept {
-        static_assert(list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+        static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
         using T = typename Key::type;
         static_assert(detail::writable_as_v<T, V>,
                       "borg memory: the value written has the wrong type for this key (bool keys take bool, "
@@ -210,7 +211,7 @@ public:
     /// The latest value of Key, or nothing if it was never written.
     template <class Key>
     [[nodiscard]] constexpr std::optional<typename Key::type> value() const noexcept {
-        static_assert(list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+        static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
         const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
         if (!slot.written) return std::nullopt;
         return slot.value;
@@ -232,7 +233,7 @@ public:
     /// When Key was last written (borg::never if it was not).
     template <class Key>
     [[nodiscard]] constexpr seconds written_at() const noexcept {
-        static_assert(list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+        static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
         return static_cast<const detail::key_slot<Key>&>(slots_).written_at;
     }
     template <fixed_string Name>
@@ -287,8 +288,8 @@ public:
         static_assert(!expr::reads_parameter_v<Q>,
                       "borg memory: m.wasever(...) cannot read a parameter (self.<name>): its latch is kept by the "
                       "memory for all instances alike; compare the parameter outside m.wasever");
-        if constexpr (!list_contains_v<distinct_watched, Q>) {
-            static_assert(list_contains_v<distinct_watched, Q>,
+        if constexpr (!detail::list_contains_v<distinct_watched, Q>) {
+            static_assert(detail::list_contains_v<distinct_watched, Q>,
                           "borg memory: this memory has no latch for queries of this type; list the query's "
                           "type in the memory's Watched list");
             return false;
@@ -335,7 +336,7 @@ public:
 
     template <class Q>
     [[nodiscard]] constexpr bool wasever(const Q& query) const noexcept {
-        if constexpr (list_contains_v<distinct_watched, Q>) {
+        if constexpr (detail::list_contains_v<distinct_watched, Q>) {
             const auto& group = std::get<group_index<Q>()>(latches_);
             for (std::size_t i = 0; i != group.watched; ++i)
                 if (group.queries[i] == &query) return group.latched[i];
@@ -345,7 +346,7 @@ public:
     }
 
 private:
-    using distinct_watched = list_union_t<Watched>;
+    using distinct_watched = detail::list_union_t<Watched>;
     using latch_tuple = typename detail::latch_groups<Watched, distinct_watched>::type;
 
     template <class Q>
@@ -364,7 +365,7 @@ private:
                 (
                     [&](auto& g) {
                         using Q = typename std::remove_reference_t<decltype(g)>::query_type;
-                        if constexpr (list_contains_v<expr::keys_read_t<Q>, Key>) {
+                        if constexpr (detail::list_contains_v<expr::keys_read_t<Q>, Key>) {
                             for (std::size_t i = 0; i != g.watched; ++i)
                                 if (!g.latched[i] && g.queries[i]->holds_now(*this)) g.latched[i] = true;
                         }

@@ -54,7 +54,7 @@ double drive_one_meter(Connection& robot, double limit) {
     }
     CHECK(exec.status() == borg::status::finished);
     CHECK_FALSE(exec.failed());
-    const auto x = exec.memory().template value<"robot.x">();
+    const auto x = exec.memory().value(bc::mem::robot_x);
     REQUIRE(x.has_value());
     CHECK(*x >= 1.0);
     CHECK(*x < 1.3);

@@ -9,6 +9,8 @@
 
 #include "test_schema.hpp"
 
+#include <borg/detail/type_list_operations.hpp>
+
 using namespace test;
 using namespace borg::conditions;
 namespace ex = borg::expr;
@@ -17,12 +19,12 @@ TEST_CASE("type_list operations") {
     using borg::type_list;
     static_assert(type_list<>::size == 0);
     static_assert(type_list<int, double>::size == 2);
-    static_assert(borg::list_contains_v<type_list<int, double>, double>);
-    static_assert(!borg::list_contains_v<type_list<int, double>, char>);
-    static_assert(!borg::list_contains_v<type_list<>, int>);
-    static_assert(std::is_same_v<borg::list_union_t<>, type_list<>>);
-    static_assert(std::is_same_v<borg::list_union_t<type_list<int, int, char>>, type_list<int, char>>);
-    static_assert(std::is_same_v<borg::list_union_t<type_list<int, char>, type_list<double, int>, type_list<>,
+    static_assert(borg::detail::list_contains_v<type_list<int, double>, double>);
+    static_assert(!borg::detail::list_contains_v<type_list<int, double>, char>);
+    static_assert(!borg::detail::list_contains_v<type_list<>, int>);
+    static_assert(std::is_same_v<borg::detail::list_union_t<>, type_list<>>);
+    static_assert(std::is_same_v<borg::detail::list_union_t<type_list<int, int, char>>, type_list<int, char>>);
+    static_assert(std::is_same_v<borg::detail::list_union_t<type_list<int, char>, type_list<double, int>, type_list<>,
                                                     type_list<char, long>>,
                                  type_list<int, char, double, long>>);
     CHECK(true);

@@ -10,6 +10,7 @@
 #include <borg/detail/child_slots.hpp>
 #include <borg/detail/implementation_hooks.hpp>
 #include <borg/detail/implementation_storage.hpp>
+#include <borg/detail/type_list_operations.hpp>
 #include <borg/type_list.hpp>
 
 namespace {
@@ -18,28 +19,28 @@ template <int I>
 struct t {};
 
 template <std::size_t... I>
-auto many_lists(std::index_sequence<I...>) -> borg::concat_t<borg::type_list<t<static_cast<int>(I)>, t<-1>>...>;
+auto many_lists(std::index_sequence<I...>) -> borg::detail::concat_t<borg::type_list<t<static_cast<int>(I)>, t<-1>>...>;
 
 // ---------------------------------------------------------------- type lists
 
 using abc = borg::type_list<t<0>, t<1>, t<2>>;
-static_assert(std::is_same_v<borg::type_at_t<abc, 0>, t<0>>);
-static_assert(std::is_same_v<borg::type_at_t<abc, 2>, t<2>>);
-static_assert(borg::index_of_v<abc, t<1>> == 1);
-static_assert(borg::list_contains_v<abc, t<2>> && !borg::list_contains_v<abc, t<3>>);
-static_assert(std::is_same_v<borg::concat_t<>, borg::type_list<>>);
-static_assert(std::is_same_v<borg::concat_t<abc, borg::type_list<>, borg::type_list<t<0>>>,
+static_assert(std::is_same_v<borg::detail::type_at_t<abc, 0>, t<0>>);
+static_assert(std::is_same_v<borg::detail::type_at_t<abc, 2>, t<2>>);
+static_assert(borg::detail::index_of_v<abc, t<1>> == 1);
+static_assert(borg::detail::list_contains_v<abc, t<2>> && !borg::detail::list_contains_v<abc, t<3>>);
+static_assert(std::is_same_v<borg::detail::concat_t<>, borg::type_list<>>);
+static_assert(std::is_same_v<borg::detail::concat_t<abc, borg::type_list<>, borg::type_list<t<0>>>,
                              borg::type_list<t<0>, t<1>, t<2>, t<0>>>);
-static_assert(std::is_same_v<borg::list_union_t<borg::type_list<t<1>, t<1>, t<0>>, abc>,
+static_assert(std::is_same_v<borg::detail::list_union_t<borg::type_list<t<1>, t<1>, t<0>>, abc>,
                              borg::type_list<t<1>, t<0>, t<2>>>);
-static_assert(std::is_same_v<borg::merge_distinct_t<borg::type_list<t<2>>, abc, borg::type_list<t<3>, t<0>>>,
+static_assert(std::is_same_v<borg::detail::merge_distinct_t<borg::type_list<t<2>>, abc, borg::type_list<t<3>, t<0>>>,
                              borg::type_list<t<2>, t<0>, t<1>, t<3>>>);
 // 300 lists: concatenated by index (a fold would nest 300 deep), order kept.
 using joined = decltype(many_lists(std::make_index_sequence<300>{}));
 static_assert(joined::size == 600);
-static_assert(std::is_same_v<borg::type_at_t<joined, 0>, t<0>> && std::is_same_v<borg::type_at_t<joined, 1>, t<-1>>);
-static_assert(std::is_same_v<borg::type_at_t<joined, 598>, t<299>>);
-static_assert(borg::list_union_t<joined>::size == 301);
+static_assert(std::is_same_v<borg::detail::type_at_t<joined, 0>, t<0>> && std::is_same_v<borg::detail::type_at_t<joined, 1>, t<-1>>);
+static_assert(std::is_same_v<borg::detail::type_at_t<joined, 598>, t<299>>);
+static_assert(borg::detail::list_union_t<joined>::size == 301);
 
 // ---------------------------------------------------------------- hooks
 
@@ -56,12 +57,12 @@ struct base_with_start {
 };
 struct inherits_start : base_with_start {};
 struct closed final {};
-static_assert(!borg::may_have_update_v<no_hooks> && !borg::may_have_on_start_v<no_hooks> &&
-              !borg::may_have_on_stop_v<no_hooks>);
-static_assert(borg::may_have_update_v<with_update> && !borg::may_have_on_stop_v<with_update>);
-static_assert(borg::may_have_on_stop_v<with_stop_template> && !borg::may_have_update_v<with_stop_template>);
-static_assert(borg::may_have_on_start_v<inherits_start>);
-static_assert(borg::may_have_update_v<closed>);  // cannot be probed: assumed to have one
+static_assert(!borg::detail::may_have_update_v<no_hooks> && !borg::detail::may_have_on_start_v<no_hooks> &&
+              !borg::detail::may_have_on_stop_v<no_hooks>);
+static_assert(borg::detail::may_have_update_v<with_update> && !borg::detail::may_have_on_stop_v<with_update>);
+static_assert(borg::detail::may_have_on_stop_v<with_stop_template> && !borg::detail::may_have_update_v<with_stop_template>);
+static_assert(borg::detail::may_have_on_start_v<inherits_start>);
+static_assert(borg::detail::may_have_update_v<closed>);  // cannot be probed: assumed to have one
 
 // ---------------------------------------------------------------- implementation storage
 
@@ -113,14 +114,14 @@ TEST_CASE("implementation storage: one state at a time, value-initialized, destr
 }
 
 TEST_CASE("child_slots: child_at finds each child, apply passes them in order") {
-    borg::child_slots<int, double, int> slots;
-    borg::child_at<0>(slots) = 1;
-    borg::child_at<1>(slots) = 2.5;
-    borg::child_at<2>(slots) = 3;
+    borg::detail::child_slots<int, double, int> slots;
+    borg::detail::child_at<0>(slots) = 1;
+    borg::detail::child_at<1>(slots) = 2.5;
+    borg::detail::child_at<2>(slots) = 3;
     const double sum = slots.apply([](int a, double b, int c) { return a * 100 + b * 10 + c; });
     CHECK(sum == doctest::Approx(128.0));
     const auto& const_slots = slots;
-    CHECK(borg::child_at<2>(const_slots) == 3);
-    borg::child_slots<> none;
+    CHECK(borg::detail::child_at<2>(const_slots) == 3);
+    borg::detail::child_slots<> none;
     CHECK(none.apply([] { return 42; }) == 42);
 }

@@ -65,7 +65,7 @@ TEST_CASE("a started child is ticked in the same tick, depth first (children dec
     CHECK(rtt::events == strings{"update deep_leaf", "update deep_mid", "update deep_other", "update deep_parent"});
 }
 
-TEST_CASE("a condition's child status reads the same flag as the child's state (child_is and child())") {
+TEST_CASE("a condition's child status reads the same flag as the child's status (child_is and child())") {
     rtt::reset();
     rtt::logged_executive<rt::deep_parent> exec;
     exec.start();
@@ -74,9 +74,9 @@ TEST_CASE("a condition's child status reads the same flag as the child's state (
     using Q = borg::expr::child_query;
     auto& root = const_cast<borg::behavior_instance<rt::deep_parent>&>(exec.root());
     const auto agree = [&] {
-        const borg::implementation_state<I>* st = root.state_of<I>();
+        const borg::detail::implementation_state<I>* st = root.state_of<I>();
         REQUIRE(st != nullptr);
-        const borg::instance_environment<typename decltype(exec)::memory_type, rt::deep_parent, I> env{
+        const borg::detail::instance_environment<typename decltype(exec)::memory_type, rt::deep_parent, I> env{
             {exec.memory()}, root.params(), *st};
         const borg::child_state mid = env.child<"mid">();
         CHECK(env.child_is<"mid", Q::finished>() == mid.finished);

@@ -14,11 +14,11 @@ template <class Exec>
 void small_run(Exec& exec) {
     auto& m = exec.memory();
     exec.start();
-    m.template write<rt::keys::order_go>(true, 0.0);
+    m.write(rt::mem::order_go, true, 0.0);
     exec.tick(0.0);
-    m.template write<rt::keys::order_boom>(true, 0.1);
+    m.write(rt::mem::order_boom, true, 0.1);
     exec.tick(0.1);
-    m.template write<rt::keys::order_done>(true, 0.2);
+    m.write(rt::mem::order_done, true, 0.2);
     exec.tick(0.2);
 }
 

@@ -54,10 +54,10 @@ struct coin {
         lab& l = ctx.body();
         if (!fail) {
             ++l.successes;
-            ctx.memory().template write<sel::keys::done>(true, ctx.now());
+            ctx.memory().write(sel::mem::done, true, ctx.now());
         } else if (by_exception) {
             ++l.exceptions;
-            ctx.memory().template write<sel::keys::boom>(true, ctx.now());
+            ctx.memory().write(sel::mem::boom, true, ctx.now());
         } else {
             ++l.set_failed;
             ctx.set_failed("the coin came up tails");
@@ -98,7 +98,7 @@ struct retrier {
         if ((l.fails >> K) & 1u)
             ctx.set_failed("fails");
         else if (((l.hangs >> K) & 1u) == 0)
-            ctx.memory().template write<sel::keys::done>(true, ctx.now());
+            ctx.memory().write(sel::mem::done, true, ctx.now());
     }
 };
 

@@ -356,8 +356,8 @@ coin_result run_coin(std::uint64_t seed, int starts) {
     std::size_t good_last_half = 0;
     double t = 0;
     for (int s = 0; s != starts; ++s) {
-        m.template write<sel::keys::done>(false, t);
-        m.template write<sel::keys::boom>(false, t);
+        m.write(sel::mem::done, false, t);
+        m.write(sel::mem::boom, false, t);
         exec.start({}, true);  // the exception stops it
         for (int k = 0; k != 10 && exec.status() == borg::status::running && !exec.failed(); ++k) {
             exec.tick(t);
@@ -375,7 +375,7 @@ coin_result run_coin(std::uint64_t seed, int starts) {
     }
     r.good_share_last_half = static_cast<double>(good_last_half) / (starts - starts / 2);
     // every run taught its selector exactly one lesson, the right one
-    const auto& sel = exec.template selector<Coin>();
+    const auto& sel = exec.selector(Coin{});
     CHECK(sel.stats(0).plays + sel.stats(1).plays == static_cast<std::uint64_t>(starts));
     CHECK(sel.stats(0).successes + sel.stats(1).successes == lab.successes);
     CHECK(lab.set_failed > 0);

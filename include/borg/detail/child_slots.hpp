@@ -9,7 +9,7 @@
 #include <cstddef>
 #include <utility>
 
-namespace borg {
+namespace borg::detail {
 
 template <std::size_t K, class T>
 struct child_slot {
@@ -47,4 +47,4 @@ template <std::size_t K, class T>
     return slot.instance;
 }
 
-}  // namespace borg
+}  // namespace borg::detail

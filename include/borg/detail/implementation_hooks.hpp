@@ -42,8 +42,6 @@ consteval bool may_have_on_stop() {
     if constexpr (!derivable_class<T>) return true;
     else return !requires { &hook_probe<T>::on_stop; };
 }
-}  // namespace detail
-
 /// False only when T certainly has no member named update (then no context
 /// is built for it); a final T is assumed to have one.
 template <class T>
@@ -52,5 +50,7 @@ template <class T>
 inline constexpr bool may_have_on_start_v = detail::may_have_on_start<T>();
 template <class T>
 inline constexpr bool may_have_on_stop_v = detail::may_have_on_stop<T>();
+
+}  // namespace detail
 
 }  // namespace borg

@@ -22,6 +22,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "borg/detail/type_list_operations.hpp"
 #include "borg/type_list.hpp"
 
 namespace borg::detail {

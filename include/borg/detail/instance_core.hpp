@@ -28,7 +28,7 @@
 #include "borg/detail/time_bound.hpp"
 #include "borg/trace.hpp"
 
-namespace borg {
+namespace borg::detail {
 
 /// What an instance knows of its behavior without being a template: the
 /// behavior's name and its implementations' names (one per behavior, static).
@@ -38,18 +38,16 @@ struct behavior_facts {
     std::size_t implementation_count = 0;
 };
 
-namespace detail {
 template <class List>
 struct implementation_names_of;
 template <template <class...> class L, class... I>
 struct implementation_names_of<L<I...>> {
     static constexpr std::array<std::string_view, sizeof...(I)> value{I::name...};
 };
-}  // namespace detail
 
 /// The names of behavior B's implementations, in declared order.
 template <class B>
-inline constexpr const auto& implementation_names_v = detail::implementation_names_of<typename B::implementations>::value;
+inline constexpr const auto& implementation_names_v = implementation_names_of<typename B::implementations>::value;
 
 /// The facts of behavior B.
 template <class B>
@@ -91,6 +89,17 @@ template <class RT>
 struct behavior_access {
     const behavior_steps<RT>* steps;
     void* selector;
+};
+
+/// A selector of type S as the shared rare paths call it (behavior_steps'
+/// choose and record): one pair of functions per selector type, whatever
+/// the number of behaviors using it.
+template <class S>
+struct erased_selector {
+    static std::size_t choose(void* s, std::uint64_t excluded) noexcept { return static_cast<S*>(s)->choose(excluded); }
+    static void record(void* s, std::size_t i, const select::outcome& o) noexcept {
+        static_cast<S*>(s)->record(i, o);
+    }
 };
 
 class instance_core {
@@ -152,7 +161,7 @@ protected:
         // from -inf every time but -inf is later than the timeout
         deadline_ = timeout == no_timeout ? std::numeric_limits<double>::quiet_NaN()
                     : at == never         ? never
-                                          : detail::last_within(at, timeout);
+                                          : last_within(at, timeout);
     }
     /// Back to idle, flags cleared (the caller clears its reasons).
     constexpr void become_idle() noexcept {
@@ -281,4 +290,4 @@ protected:
     std::string_view name_;
 };
 
-}  // namespace borg
+}  // namespace borg::detail

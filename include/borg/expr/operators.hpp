@@ -21,6 +21,7 @@
 #include <type_traits>
 
 #include "borg/attributes.hpp"
+#include "borg/detail/type_list_operations.hpp"
 #include "borg/expr/node.hpp"
 #include "borg/expr/terminals.hpp"
 
@@ -180,7 +181,7 @@ struct binary {
     using rhs_value = value_type_of_t<R>;
     using value_type =
         std::conditional_t<is_arithmetic_v<Op>, arithmetic_result_t<lhs_value, rhs_value>, bool>;
-    using keys_read = list_union_t<keys_read_t<L>, keys_read_t<R>>;
+    using keys_read = borg::detail::list_union_t<keys_read_t<L>, keys_read_t<R>>;
     static constexpr bool reads_child_status = reads_child_status_v<L> || reads_child_status_v<R>;
     static constexpr bool has_memory_query = has_memory_query_v<L> || has_memory_query_v<R>;
 

@@ -11,6 +11,7 @@
 #include <string_view>
 
 #include "borg/attributes.hpp"
+#include "borg/detail/type_list_operations.hpp"
 #include "borg/expr/node.hpp"
 
 namespace borg::expr {
@@ -56,7 +57,7 @@ struct fresh_keys_view {
 
 template <class E, class Env>
 BORG_INLINE constexpr bool holds_on_fresh_keys(const E& e, const Env& env) noexcept {
-    if constexpr (requires { env.template read_fresh<type_at_t<keys_read_t<E>, 0>>(); })
+    if constexpr (requires { env.template read_fresh<borg::detail::type_at_t<keys_read_t<E>, 0>>(); })
         return truth(e, fresh_keys_view<Env>{env});
     else
         return truth(e, env);

@@ -5,12 +5,10 @@
 
 #include "borg/expr/operators.hpp"
 #include "borg/expr/queries.hpp"
+#include "borg/detail/type_list_operations.hpp"
 #include "borg/type_list.hpp"
 
 namespace borg::expr {
-
-/// Concatenation of type lists, keeping repetitions (borg::concat_t).
-using borg::concat_t;
 
 /// The types of the m.wasever queries in E, once per occurrence.
 template <class E>
@@ -19,7 +17,7 @@ struct wasever_nodes {
 };
 template <class Op, class L, class R>
 struct wasever_nodes<binary<Op, L, R>> {
-    using type = concat_t<typename wasever_nodes<L>::type, typename wasever_nodes<R>::type>;
+    using type = borg::detail::concat_t<typename wasever_nodes<L>::type, typename wasever_nodes<R>::type>;
 };
 template <class Op, class E>
 struct wasever_nodes<unary<Op, E>> {

@@ -1,0 +1,80 @@
+// borg/detail/implementation_state.hpp - what a running implementation holds
+// (the user's object and the instances of its children), how the tick
+// reaches each child and its declaration, and what a behavior's
+// implementations need of the shared rare paths.
+#pragma once
+
+#include <cstddef>
+#include <type_traits>
+
+#include <boost/hana/at.hpp>
+
+#include "borg/detail/child_slots.hpp"
+#include "borg/detail/implementation_hooks.hpp"
+#include "borg/detail/type_list_operations.hpp"
+#include "borg/graph.hpp"
+#include "borg/type_list.hpp"
+
+namespace borg {
+
+template <class Behavior>
+class behavior_instance;
+
+namespace detail {
+
+template <class List>
+struct instances_of;
+template <class... C>
+struct instances_of<type_list<C...>> {
+    using type = child_slots<behavior_instance<C>...>;
+};
+
+/// The running state of implementation I: the user's object and the
+/// instances of its children.
+template <class I>
+struct implementation_state {
+    using declaration = I;
+    // An aggregate, without a constructor of its own to compile per
+    // implementation: implementation_storage::build makes it with `{}`, member by member,
+    // rather than value-initializing it (which would first zero all of its
+    // bytes, the whole subtree of instances below it, at every start).
+    typename I::type implementation{};
+    typename instances_of<child_behaviors_t<I>>::type children{};
+};
+
+/// The K-th child declaration of implementation I, as a constant: read in
+/// the tick without a call (hana::at_c is evaluated once, at compile time).
+template <class I, std::size_t K>
+inline constexpr const auto& child_declaration_v = boost::hana::at_c<K>(children_of<I>());
+
+/// The instance type of the K-th child of implementation I, and its slot in
+/// implementation_state<I>::children. The tick reaches a child by a cast to
+/// its slot, a type, rather than through child_at, a function that would be
+/// compiled once per child.
+template <class I, std::size_t K>
+using child_instance_t = behavior_instance<type_at_t<child_behaviors_t<I>, K>>;
+template <class I, std::size_t K>
+using child_slot_t = child_slot<K, child_instance_t<I, K>>;
+
+/// The K-th exception of behavior B, as a constant.
+template <class B, std::size_t K>
+inline constexpr const auto& exception_v = boost::hana::at_c<K>(B::exceptions);
+
+/// Whether any of a behavior's implementations may have on_start, on_stop,
+/// or children: a step none of them needs is not compiled for the behavior.
+template <class Implementations>
+struct any_may_have_on_start;
+template <class... I>
+struct any_may_have_on_start<type_list<I...>> : std::bool_constant<(may_have_on_start_v<typename I::type> || ...)> {};
+template <class Implementations>
+struct any_may_have_on_stop;
+template <class... I>
+struct any_may_have_on_stop<type_list<I...>> : std::bool_constant<(may_have_on_stop_v<typename I::type> || ...)> {};
+template <class Implementations>
+struct any_has_children;
+template <class... I>
+struct any_has_children<type_list<I...>> : std::bool_constant<((child_count_v<I> != 0) || ...)> {};
+
+}  // namespace detail
+
+}  // namespace borg
