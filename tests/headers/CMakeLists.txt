@@ -45,12 +45,32 @@ endforeach()
 
 set(borg_header_alone ${CMAKE_CURRENT_SOURCE_DIR}/header_alone.cpp)
 
+# borg_std_flag(<var> <compiler> <std>): -std=c++<std>, or the name the
+# compiler knew the standard by before it was published (clang 14-16 know
+# C++23 as c++2b only).
+function(borg_std_flag var compiler std)
+  set(names c++${std})
+  if(std STREQUAL "23")
+    list(APPEND names c++2b)
+  endif()
+  foreach(name IN LISTS names)
+    execute_process(COMMAND ${compiler} -std=${name} -fsyntax-only -x c++ /dev/null
+                    RESULT_VARIABLE failed OUTPUT_QUIET ERROR_QUIET)
+    if(NOT failed)
+      set(${var} -std=${name} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  message(FATAL_ERROR "tests/headers: ${compiler} knows none of -std=${names}")
+endfunction()
+
 # borg_add_header_tests(<prefix> <compiler> <std> <labels> <flags...>)
 function(borg_add_header_tests prefix compiler std labels)
+  borg_std_flag(std_flag ${compiler} ${std})
   foreach(header IN LISTS borg_public_headers)
     string(REGEX REPLACE "^borg/" "" name "${header}")
     add_test(NAME ${prefix}${name}
-      COMMAND ${compiler} -std=c++${std} -fsyntax-only ${ARGN} ${borg_hdr_include_flags}
+      COMMAND ${compiler} ${std_flag} -fsyntax-only ${ARGN} ${borg_hdr_include_flags}
               "-DBORG_HEADER=<${header}>" ${borg_header_alone})
     set_tests_properties(${prefix}${name} PROPERTIES LABELS "${labels}")
   endforeach()
@@ -77,8 +97,9 @@ foreach(compiler IN LISTS BORG_COMPILER_MATRIX)
       # standard; the header is the one borg-gen wrote for the example.
       get_target_property(example_dir walk_and_grab SOURCE_DIR)
       get_target_property(example_bin walk_and_grab BINARY_DIR)
+      borg_std_flag(std_flag ${path} ${std})
       add_test(NAME ${prefix}.walk_and_grab
-        COMMAND ${path} -std=c++${std} -O2 -c ${borg_matrix_warnings} ${borg_hdr_include_flags}
+        COMMAND ${path} ${std_flag} -O2 -c ${borg_matrix_warnings} ${borg_hdr_include_flags}
                 -I${example_bin}/borg_generated/walk_and_grab
                 ${example_dir}/main.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/${prefix}.walk_and_grab.o)
       set_tests_properties(${prefix}.walk_and_grab PROPERTIES LABELS "matrix;examples")
