@@ -157,7 +157,9 @@ public:
     [[nodiscard]] constexpr memory_type& memory() noexcept { return memory_; }
     [[nodiscard]] constexpr const memory_type& memory() const noexcept { return memory_; }
     [[nodiscard]] constexpr Body& body() noexcept { return *body_; }
+    /// The observer, e.g. a trace_recorder to read the events from.
     [[nodiscard]] constexpr Observer& observer() noexcept { return observer_; }
+    [[nodiscard]] constexpr const Observer& observer() const noexcept { return observer_; }
     /// The time of the last tick. It is kept in one place, the memory's
     /// clock (memory().now(), what m.isnow compares stamps with), so that
     /// the tick reads one `now` for timeouts and freshness alike.
@@ -165,9 +167,7 @@ public:
 
     /// The selector of behavior B (shared by all its instances).
     template <class B>
-    /// The observer, e.g. a trace_recorder to read the events from.
     [[nodiscard]] constexpr auto& selector() noexcept {
-    [[nodiscard]] constexpr const Observer& observer() const noexcept { return observer_; }
         return static_cast<selector_slot<B>&>(selectors_).selector;
     }
     /// The same, named by an object of B's declaration: `exec.selector(robot::goto_location{})`
@@ -210,14 +210,6 @@ public:
         return select::load_stats(*this, storage, where);
     }
 
-    /// Tells the observer what happened to `instance`.
-    constexpr void report(trace_event::kind_t kind, const detail::instance_core& instance, std::string_view detail) noexcept {
-        if constexpr (trace_observer<Observer>) {
-            observer_.on_event({kind, memory_.now(), instance.id(), instance.name(), instance.behavior_name(),
-                                instance.implementation_name(), detail});
-        }
-    }
-
 private:
     // What only the instances call: the rare paths report through
     // instance_core, a parent numbers its children as it builds them.
@@ -225,13 +217,21 @@ private:
     template <class>
     friend class borg::behavior_instance;
 
+    /// Tells the observer what happened to `instance`.
+    constexpr void report(trace_event::kind_t kind, const detail::instance_core& instance, std::string_view detail) noexcept {
+        if constexpr (trace_observer<Observer>) {
+            observer_.on_event({kind, memory_.now(), instance.id(), instance.name(), instance.behavior_name(),
+                                instance.implementation_name(), detail});
+        }
+    }
+    [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
+
     constexpr void report_executive(trace_event::kind_t kind, std::string_view detail) noexcept {
         if constexpr (trace_observer<Observer>) observer_.on_event({kind, memory_.now(), 0, "executive", Root::name, {}, detail});
     }
 
     template <class B>
     static instance_info info_of(const behavior_instance<B>& i, std::size_t depth) noexcept {
-    [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
         return {i.name(), B::name, i.implementation_name(), i.status(), i.failed(), depth, i.id(),
                 {i.reasons().begin(), i.reasons().size()}};
     }
