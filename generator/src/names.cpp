@@ -120,8 +120,15 @@ std::string identifier_problem(std::string_view s) {
 }
 
 std::string cpp_member_name(std::string_view member) {
+    // Each run of characters other than ASCII letters and digits (spaces,
+    // punctuation, '_', every byte of a non-ASCII character) is one '_', so
+    // that no "__" is made; a '_' before a leading capital is dropped.
     std::string out;
-    for (char c : member) out += std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    for (char c : member) {
+        if (std::isalnum(static_cast<unsigned char>(c))) out += c;
+        else if (out.empty() || out.back() != '_') out += '_';
+    }
+    if (out.size() > 1 && out[0] == '_' && std::isupper(static_cast<unsigned char>(out[1]))) out.erase(0, 1);
     if (out.empty() || std::isdigit(static_cast<unsigned char>(out[0]))) out.insert(out.begin(), '_');
     // NULL_ is no macro, but a name made so is checked like any other.
     while (is_cpp_keyword(out) || macro_named(out)) out += '_';

@@ -40,9 +40,10 @@ enum class macro_origin { compiler, gnu_mode, standard_library, system_headers }
 [[nodiscard]] std::string identifier_problem(std::string_view s);
 
 /// A member of an enumeration as a C++ name: "living room" -> living_room,
-/// "1st" -> _1st; a keyword or a macro gets a trailing '_' (class_, NULL_,
-/// linux_). The result may still be reserved (__x, _Upper): see
-/// member_name_problem.
+/// "north - east" -> north_east, "über" -> _ber, "1st" -> _1st, "-Up" -> Up;
+/// a keyword or a macro gets a trailing '_' (class_, NULL_, linux_). Never
+/// reserved (no "__", no '_' and a capital first); it may be in a macro
+/// prefix (BORG_X): see member_name_problem.
 [[nodiscard]] std::string cpp_member_name(std::string_view member);
 /// Why the C++ name of a member (cpp_member_name) cannot be used, or empty.
 [[nodiscard]] std::string member_name_problem(std::string_view cpp_name);

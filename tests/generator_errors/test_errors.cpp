@@ -1300,23 +1300,15 @@ postcondition = "True"
                       {{1, 2, "behavior name 'typeof' is a C++ keyword"}});
     }
 
-    TEST_CASE("enumeration members that stay reserved or in a macro prefix") {
+    TEST_CASE("enumeration members in a macro prefix, or made one C++ name") {
         expect_errors(R"~(
 [types]
-e = ["__x", "_Upper", "a__b", "BORG_X", "BOOST_Y", "_lower", "x__"]
+e = ["BORG_X", "BOOST_Y", "a b", "a  b", "__", "_"]
 )~",
-                      {{2, 6, "member '__x' of enumeration 'e' becomes the C++ name '__x', which is reserved in C++"},
-                       {2, 13, "member '_Upper' of enumeration 'e' becomes the C++ name '_Upper', which is reserved in C++"},
-                       {2, 23, "member 'a__b' of enumeration 'e' becomes the C++ name 'a__b', which is reserved"},
-                       {2, 31, "member 'BORG_X' of enumeration 'e' becomes the C++ name 'BORG_X', which is in the prefix BORG_"},
-                       {2, 41, "member 'BOOST_Y' of enumeration 'e' becomes the C++ name 'BOOST_Y', which is in the prefix BOOST_"},
-                       {2, 62, "member 'x__' of enumeration 'e' becomes the C++ name 'x__', which is reserved"}});
-        // "a b" and "a  b" are distinct members but "a-_b" becomes a__b.
-        expect_errors(R"~(
-[types]
-e = ["a _b"]
-)~",
-                      {{2, 6, "member 'a _b' of enumeration 'e' becomes the C++ name 'a__b', which is reserved in C++"}});
+                      {{2, 6, "member 'BORG_X' of enumeration 'e' becomes the C++ name 'BORG_X', which is in the prefix BORG_"},
+                       {2, 16, "member 'BOOST_Y' of enumeration 'e' becomes the C++ name 'BOOST_Y', which is in the prefix BOOST_"},
+                       {2, 34, "members 'a b' and 'a  b' of enumeration 'e' both become the C++ name 'a_b'"},
+                       {2, 48, "members '__' and '_' of enumeration 'e' both become the C++ name '_'"}});
     }
 
     TEST_CASE("members that are keywords or macros get a trailing '_', which may clash") {
@@ -2038,6 +2030,18 @@ postcondition = "True"
 [main.implementations.main_1]
 children = [ { name = "type", behavior = "name_" }, { name = "index", behavior = "name_", precondition = "type.finished()" } ]
 )~");
+    }
+
+    TEST_CASE("enumeration members become C++ names that are never reserved") {
+        const std::string text = config_text(R"~(
+[types]
+e = ["__x", "_Upper", "a__b", "x__", "-Up", "über", "naïve", "say \"hi\"", "north - east", "日本", "1st", "NULL", "class", "linux"]
+)~");
+        const borg::gen::generate_result r = borg::gen::generate(std::string(file_name), text);
+        INFO("errors:\n", r.errors);
+        REQUIRE(r.ok());
+        CHECK(r.header.find("enum class e : std::uint8_t { _x, Upper, a_b, x_, Up, _ber, na_ve, say_hi_, north_east, _, _1st, "
+                            "NULL_, class_, linux_ };") != std::string::npos);
     }
 
     TEST_CASE("a description with every awkward character stays in its comment") {
