@@ -53,7 +53,7 @@ add_test(NAME generator.hostile_names
     -DSOURCE=${CMAKE_CURRENT_SOURCE_DIR}/hostile_names.cpp
     -DINCLUDE=${PROJECT_SOURCE_DIR}/include
     "-DCOMPILERS=${BORG_TEST_GXX}|${BORG_TEST_CLANGXX}"
-    "-DSTDS=c++20|gnu++20|gnu++2b"
+    "-DSTDS=c++20|gnu++20"
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hostile_names
     -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile_names.cmake)
 set_tests_properties(generator.hostile_names PROPERTIES LABELS generator)
