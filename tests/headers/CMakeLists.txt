@@ -4,10 +4,15 @@
 # header_alone.cpp includes it and nothing else, twice, and is compiled
 # with the project's warnings (-fsyntax-only):
 #   headers.<path>                  e.g. headers.body/serial_port.hpp
+# Host-only (they need POSIX: file descriptors, sockets, termios):
+# body/fd_transport.hpp, body/serial_port.hpp, body/tcp_client.hpp,
+# sim/tcp_server.hpp, select/file_storage.hpp. Every other public header
+# builds for a bare-metal target too (the firmware test builds some of them).
 #
 # The compiler matrix: BORG_COMPILER_MATRIX lists further compilers (e.g.
 # "g++-11;clang++-15;clang++-16"), each checked in every C++ standard of
-# BORG_MATRIX_STANDARDS (20;23 by default), with -Werror added:
+# BORG_MATRIX_STANDARDS (20;23 by default), or in those an entry names
+# ("g++-12@23"), with -Werror added:
 #   matrix.<compiler>.c++<std>.headers.<path>   the same check
 #   matrix.<compiler>.c++<std>.walk_and_grab    examples/walk_and_grab compiled
 #                                               (-O2, to an object file) with the
@@ -83,13 +88,20 @@ set(borg_matrix_warnings ${BORG_WARNINGS})
 if(NOT "-Werror" IN_LIST borg_matrix_warnings)
   list(APPEND borg_matrix_warnings -Werror)
 endif()
-foreach(compiler IN LISTS BORG_COMPILER_MATRIX)
+foreach(entry IN LISTS BORG_COMPILER_MATRIX)
+  # COMPILER, or COMPILER@STD,STD... for those standards only.
+  string(REPLACE "@" ";" entry "${entry}")
+  list(POP_FRONT entry compiler)
+  set(standards ${BORG_MATRIX_STANDARDS})
+  if(entry)
+    string(REPLACE "," ";" standards "${entry}")
+  endif()
   find_program(borg_matrix_path_${compiler} NAMES ${compiler} NO_CACHE)
   if(NOT borg_matrix_path_${compiler})
     message(FATAL_ERROR "BORG_COMPILER_MATRIX: compiler '${compiler}' not found (install it, or remove it from the list)")
   endif()
   set(path ${borg_matrix_path_${compiler}})
-  foreach(std IN LISTS BORG_MATRIX_STANDARDS)
+  foreach(std IN LISTS standards)
     set(prefix matrix.${compiler}.c++${std})
     borg_add_header_tests(${prefix}.headers. ${path} ${std} "matrix;headers" ${borg_matrix_warnings})
     if(TARGET walk_and_grab)
