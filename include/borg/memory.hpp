@@ -193,7 +193,7 @@ public:
     /// Writes to the key `key` names: write(mem::cup_holding, true, now), or
     /// write(keys::cup_holding{}, true, now). The same write as write<Key>(v, at).
     template <class KeyArg, class V>
-    BORG_INLINE constexpr write_status write(KeyArg key, const V& v, seconds at) noexcept {
+    constexpr write_status write(KeyArg key, const V& v, seconds at) noexcept {
         static_assert(memory_key_argument<KeyArg>,
                       "borg memory: the first argument names no memory key; pass the key's constant "
                       "(mem::<key>) or an object of its declaration (keys::<key>{})");
@@ -202,8 +202,13 @@ public:
         else return write_status::ok;  // not reached: the build fails above
     }
     template <class KeyArg, class V>
-    BORG_INLINE constexpr write_status write(KeyArg key, const V& v) noexcept {
-        return write(key, v, now_);
+    constexpr write_status write(KeyArg key, const V& v) noexcept {
+        static_assert(memory_key_argument<KeyArg>,
+                      "borg memory: the first argument names no memory key; pass the key's constant "
+                      "(mem::<key>) or an object of its declaration (keys::<key>{})");
+        (void)key;
+        if constexpr (memory_key_argument<KeyArg>) return write<key_of_argument_t<KeyArg>>(v, now_);
+        else return write_status::ok;  // not reached: the build fails above
     }
 
     // ------------------------------------------------------------ reading
@@ -221,13 +226,21 @@ public:
         return value<key_named_t<Schema, Name>>();
     }
     /// The latest value of the key `key` names: value(mem::cup_holding).
+    /// (value<Key>()'s body, not a call of it: the optional passed through
+    /// one more function gave GCC other stack slots than value<Key>() does.)
     template <class KeyArg>
-    [[nodiscard]] BORG_INLINE constexpr auto value(KeyArg key) const noexcept {
+    [[nodiscard]] constexpr auto value(KeyArg key) const noexcept {
         static_assert(memory_key_argument<KeyArg>,
                       "borg memory: the first argument names no memory key; pass the key's constant "
                       "(mem::<key>) or an object of its declaration (keys::<key>{})");
         (void)key;
-        if constexpr (memory_key_argument<KeyArg>) return value<key_of_argument_t<KeyArg>>();
+        if constexpr (memory_key_argument<KeyArg>) {
+            using Key = key_of_argument_t<KeyArg>;
+            static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+            const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
+            if (!slot.written) return std::optional<typename Key::type>{};
+            return std::optional<typename Key::type>{slot.value};
+        }
     }
 
     /// When Key was last written (borg::never if it was not).
@@ -242,7 +255,7 @@ public:
     }
     /// When the key `key` names was last written: written_at(mem::cup_holding).
     template <class KeyArg>
-    [[nodiscard]] BORG_INLINE constexpr seconds written_at(KeyArg key) const noexcept {
+    [[nodiscard]] constexpr seconds written_at(KeyArg key) const noexcept {
         static_assert(memory_key_argument<KeyArg>,
                       "borg memory: the first argument names no memory key; pass the key's constant "
                       "(mem::<key>) or an object of its declaration (keys::<key>{})");
