@@ -254,23 +254,23 @@ struct failure_watch {
 struct fetch::grab_object_1 {
     failure_watch<1> w;
     void update(auto& ctx) {
-        if (w.lasting(0, ctx.child(borg::child<"approach">).failed())) ctx.set_failed("approach failed");
+        if (w.lasting(0, ctx.child(fetch::children::grab_object_1::approach).failed())) ctx.set_failed("approach failed");
     }
 };
 
 struct fetch::walk_and_grab_1 {
     failure_watch<2> w;
     void update(auto& ctx) {
-        if (w.lasting(0, ctx.child(borg::child<"grab">).failed())) ctx.set_failed("grab failed");
-        if (w.lasting(1, ctx.child(borg::child<"walk_to_kitchen">).failed())) ctx.set_failed("walk_to_kitchen failed");
+        if (w.lasting(0, ctx.child(fetch::children::walk_and_grab_1::grab).failed())) ctx.set_failed("grab failed");
+        if (w.lasting(1, ctx.child(fetch::children::walk_and_grab_1::walk_to_kitchen).failed())) ctx.set_failed("walk_to_kitchen failed");
     }
 };
 
 struct fetch::fetch_cup_1 {
     failure_watch<2> w;
     void update(auto& ctx) {
-        if (w.lasting(0, ctx.child(borg::child<"to_table">).failed())) ctx.set_failed("to_table failed");
-        if (w.lasting(1, ctx.child(borg::child<"deliver">).failed())) ctx.set_failed("deliver failed");
+        if (w.lasting(0, ctx.child(fetch::children::fetch_cup_1::to_table).failed())) ctx.set_failed("to_table failed");
+        if (w.lasting(1, ctx.child(fetch::children::fetch_cup_1::deliver).failed())) ctx.set_failed("deliver failed");
     }
 };
 

@@ -58,8 +58,8 @@ struct failed_entry {
 
 /// What the tests ask of implementations, and what implementations saw.
 struct control {
-    // the spelling of child and set_params calls: `ctx.child(borg::child<"name">)`,
-    // or with .template, `ctx.template child<"name">()` (both must work alike)
+    // the spelling of child and set_params calls: `ctx.child(rt::children::<impl>::<name>)`
+    // (or borg::child<"name">), or with .template, `ctx.template child<"name">()` (both must work alike)
     bool old_spelling = false;
     // exc_parent_1
     bool ask_stop = false;
@@ -170,7 +170,7 @@ struct exc_parent_1 {
     void update(Ctx& ctx) {
         if (rtt::ctl.ask_stop) {
             if (rtt::ctl.old_spelling) ctx.template child<"asked">().stop_in_case_of_exception(true);
-            else ctx.child(borg::child<"asked">).stop_in_case_of_exception(true);
+            else ctx.child(rt::children::exc_parent_1::asked).stop_in_case_of_exception(true);
             rtt::ctl.by_name_keeper = ctx.stop_in_case_of_exception("keeper", false);
             rtt::ctl.by_name_nobody = ctx.stop_in_case_of_exception("nobody", true);
             rtt::ctl.ask_stop = false;
@@ -221,7 +221,7 @@ struct once_parent_1 {
         if (rtt::ctl.restart_by_handle) {
             rtt::ctl.restart_by_handle = false;
             if (rtt::ctl.old_spelling) ctx.template child<"once">().restart();
-            else ctx.child(borg::child<"once">).restart();
+            else ctx.child(rt::children::once_parent_1::once).restart();
         }
     }
 };
@@ -236,7 +236,7 @@ struct reach_1 {};
 struct param_parent_1 {
     template <class Ctx>
     void update(Ctx& ctx) {
-        auto reach = rtt::ctl.old_spelling ? ctx.template child<"reach">() : ctx.child(borg::child<"reach">);
+        auto reach = rtt::ctl.old_spelling ? ctx.template child<"reach">() : ctx.child(rt::children::param_parent_1::reach);
         if (rtt::ctl.new_target) {
             reach.set_params({.target = *rtt::ctl.new_target});
             rtt::ctl.new_target.reset();
@@ -245,7 +245,7 @@ struct param_parent_1 {
             if (rtt::ctl.old_spelling)
                 ctx.template set_params<"reach">(rt::reach_params{.target = *rtt::ctl.new_target_by_name});
             else
-                ctx.set_params(borg::child<"reach">, {.target = *rtt::ctl.new_target_by_name});
+                ctx.set_params(rt::children::param_parent_1::reach, {.target = *rtt::ctl.new_target_by_name});
             rtt::ctl.new_target_by_name.reset();
         }
         rtt::ctl.target_seen = reach.params().target;
@@ -260,10 +260,10 @@ struct pair_parent_1 {
             rtt::ctl.low_status = ctx.template child<"low">().status();
             rtt::ctl.high_status = ctx.template child<"high">().status();
         } else {
-            rtt::ctl.low_target = ctx.child(borg::child<"low">).params().target;
-            rtt::ctl.high_target = ctx.child(borg::child<"high">).params().target;
-            rtt::ctl.low_status = ctx.child(borg::child<"low">).status();
-            rtt::ctl.high_status = ctx.child(borg::child<"high">).status();
+            rtt::ctl.low_target = ctx.child(rt::children::pair_parent_1::low).params().target;
+            rtt::ctl.high_target = ctx.child(borg::child<"high">).params().target;  // the same type as the constant
+            rtt::ctl.low_status = ctx.child(rt::children::pair_parent_1::low).status();
+            rtt::ctl.high_status = ctx.child(rt::children::pair_parent_1::high).status();
         }
     }
 };

@@ -1,6 +1,8 @@
 // The spelling without `.template` and the one with it do the same:
-//   ctx.child(borg::child<"reach">)            ctx.template child<"reach">()
-//   ctx.set_params(borg::child<"reach">, p)    ctx.template set_params<"reach">(p)
+//   ctx.child(rt::children::param_parent_1::reach)   ctx.template child<"reach">()
+//   ctx.child(borg::child<"reach">)                  (the constant's type, spelt out)
+//   ctx.set_params(rt::children::param_parent_1::reach, p)
+//                                                    ctx.template set_params<"reach">(p)
 //   m.write(rt::mem::level, v, t)              m.template write<rt::keys::level>(v, t)
 //   m.value(rt::mem::level)                    m.template value<rt::keys::level>()
 //   m.written_at(rt::mem::level)               m.template written_at<rt::keys::level>()
@@ -118,7 +120,7 @@ TEST_CASE("memory: a write by the key's constant updates m.wasever's latches as 
     }
 }
 
-TEST_CASE("ctx.child(borg::child<name>) and ctx.set_params(child, params) as the .template spellings") {
+TEST_CASE("ctx.child(children::impl::name) and ctx.set_params(child, params) as the .template spellings") {
     for (const bool old_spelling : {false, true}) {
         CAPTURE(old_spelling);
         SUBCASE("set_params through the handle and through the context") {
@@ -132,7 +134,7 @@ TEST_CASE("ctx.child(borg::child<name>) and ctx.set_params(child, params) as the
             rtt::ctl.new_target = 7;
             exec.tick(0.1);
             CHECK(rtt::ctl.target_seen == 7);
-            rtt::ctl.new_target_by_name = 4;  // ctx.set_params(borg::child<"reach">, {.target = 4})
+            rtt::ctl.new_target_by_name = 4;  // ctx.set_params(rt::children::param_parent_1::reach, {.target = 4})
             exec.tick(0.2);
             CHECK(rtt::ctl.target_seen == 4);
             CHECK(exec.find("param_parent/reach")->status == borg::status::running);
@@ -172,6 +174,12 @@ TEST_CASE("ctx.child(borg::child<name>) and ctx.set_params(child, params) as the
             CHECK(exc.find("exc_parent/asked")->status == borg::status::stopped);
         }
     }
+}
+
+TEST_CASE("the generated child constants are borg::child<name>") {
+    static_assert(std::is_same_v<decltype(rt::children::param_parent_1::reach), const borg::expr::child_ref<"reach">>);
+    static_assert(std::is_same_v<decltype(rt::children::pair_parent_1::low), decltype(borg::child<"low">)>);
+    CHECK(std::is_empty_v<borg::expr::child_ref<"reach">>);
 }
 
 TEST_CASE("exec.selector(behavior{}) is exec.selector<behavior>()") {
