@@ -25,6 +25,7 @@
 
 #include "borg/attributes.hpp"
 #include "borg/context.hpp"
+#include "borg/detail/executive_arguments.hpp"
 #include "borg/graph.hpp"
 #include "borg/instance.hpp"
 #include "borg/memory.hpp"
@@ -51,9 +52,17 @@ struct instance_info {
 
 /// Runs the behavior graph below Root. Body is what implementations drive
 /// (ctx.body()); Observer receives the trace events (no_observer: none).
-template <class Root, class Body = no_body, class Observer = no_observer>
+template <class RootArgument, class BodyArgument = no_body, class ObserverArgument = no_observer>
 class executive {
-    static_assert(graph_is_acyclic_v<Root>);
+    // One build error per argument that is not what it should be, naming
+    // it and saying what it is, or for a graph with a cycle
+    // (borg/detail/executive_arguments.hpp); the executive is then built
+    // with a placeholder root, so that nothing else fails.
+    static_assert(detail::root_argument<RootArgument>::ok && detail::body_argument<BodyArgument>::ok &&
+                  detail::observer_argument<ObserverArgument>::ok);
+    using Root = detail::checked_root_t<RootArgument>;
+    using Body = detail::checked_body_t<BodyArgument, no_body>;
+    using Observer = detail::checked_observer_t<ObserverArgument>;
 
 public:
     using root_behavior = Root;

@@ -28,7 +28,9 @@
 #include <boost/hana/length.hpp>
 
 #include "borg/attributes.hpp"
+#include "borg/detail/implementation_hook_forms.hpp"
 #include "borg/detail/implementation_hooks.hpp"
+#include "borg/detail/similar_hook_name_check.hpp"
 #include "borg/detail/implementation_state.hpp"
 #include "borg/detail/implementation_storage.hpp"
 #include "borg/detail/instance_core.hpp"
@@ -185,10 +187,13 @@ private:
             using I = typename detail::unqualified_t<decltype(st)>::declaration;
             if constexpr (OnStart ? detail::may_have_on_start_v<typename I::type> : detail::may_have_on_stop_v<typename I::type>) {
                 implementation_context<Behavior, I, RT> ctx{i, st, rt};
+                // a build error if the hook exists but cannot be called so (borg/detail/implementation_hook_forms.hpp)
                 if constexpr (OnStart) {
-                    if constexpr (requires { st.implementation.on_start(ctx); }) st.implementation.on_start(ctx);
+                    if constexpr (detail::on_start_hook<typename I::type, decltype(ctx)>::call)
+                        st.implementation.on_start(ctx);
                 } else {
-                    if constexpr (requires { st.implementation.on_stop(ctx); }) st.implementation.on_stop(ctx);
+                    if constexpr (detail::on_stop_hook<typename I::type, decltype(ctx)>::call)
+                        st.implementation.on_stop(ctx);
                 }
             }
         });
@@ -249,10 +254,13 @@ private:
               ? static_cast<detail::child_slot_t<I, C>&>(st.children).instance.tick(rt)
               : void()),
          ...);
-        // 5. update
+        // 5. update (a build error if it exists but cannot be called so, or
+        //    if a member is named like a hook misspelt: borg/detail/implementation_hook_forms.hpp,
+        //    borg/detail/similar_hook_name_check.hpp)
+        static_assert(detail::names_near_hooks_checked<typename I::type>::ok);
         if constexpr (detail::may_have_update_v<typename I::type>) {
             implementation_context<Behavior, I, RT> ctx{*this, st, rt};
-            if constexpr (requires { st.implementation.update(ctx); }) st.implementation.update(ctx);
+            if constexpr (detail::update_hook<typename I::type, decltype(ctx)>::call) st.implementation.update(ctx);
         }
     }
 

@@ -3,6 +3,7 @@
 
 using namespace cf;
 
+// expect: borg condition: 'and' / 'or' (&&, ||) need bool on both sides
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = mem::count && mem::holding;
 #else

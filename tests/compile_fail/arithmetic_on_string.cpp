@@ -3,6 +3,7 @@
 
 using namespace cf;
 
+// expect: borg condition: '+', '-', '*' and '/' need numbers (int or float) on both sides
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = mem::label + 1;
 #else

@@ -3,6 +3,7 @@
 
 using namespace cf;
 
+// expect: borg condition: '==' and '!=' compare a number with a number, or two values of one type
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = mem::holding == "cup";
 #else

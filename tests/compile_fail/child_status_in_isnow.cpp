@@ -4,6 +4,8 @@
 using namespace cf;
 using namespace borg::conditions;
 
+// expect: borg condition: m.isnow(...) / m.wasever(...) cannot contain a child's status
+// errors: 2 (the condition that uses the refused query follows)
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = isnow(mem::holding && child<"grab">.finished());
 #else

@@ -14,6 +14,7 @@ struct colour_key {
     static constexpr std::size_t index = 3;
 };
 
+// expect: borg condition: '==' and '!=' compare a number with a number, or two values of one type
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = borg::key<colour_key> == 0;
 #else

@@ -8,6 +8,7 @@
 struct seen {
     static constexpr std::string_view name = "seen";
     using type = bool;
+// expect: borg memory: every memory key's freshness must be a positive, finite number of seconds
 #ifdef BORG_EXPECT_FAILURE
     static constexpr double freshness = std::numeric_limits<double>::infinity();
 #else

@@ -4,6 +4,7 @@
 using namespace cf;
 using namespace borg::conditions;
 
+// expect: borg condition: m.isnow(...) and m.wasever(...) need a bool condition inside
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = isnow(mem::count + 1);
 #else

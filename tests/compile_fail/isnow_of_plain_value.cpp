@@ -4,6 +4,8 @@
 using namespace cf;
 using namespace borg::conditions;
 
+// expect: borg condition: m.isnow(...) / m.wasever(...) around a plain C++ value, which reads no memory key
+// errors: 2 (the condition that uses the refused query follows)
 #ifdef BORG_EXPECT_FAILURE
 constexpr bool always = true;
 constexpr auto c = isnow(always);

@@ -7,6 +7,7 @@ using namespace borg::conditions;
 
 constexpr auto urgent = borg::param<"urgent", &params::urgent>;
 
+// expect: borg condition: m.isnow(...) / m.wasever(...) around something that reads no memory key
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = isnow(urgent || lit(false));
 #else

@@ -5,6 +5,7 @@
 
 using namespace cf;
 
+// expect: borg memory: no memory key of that name is declared
 #ifdef BORG_EXPECT_FAILURE
 using k = borg::key_named_t<schema, "cup.weight">;
 #else

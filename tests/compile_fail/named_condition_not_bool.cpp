@@ -4,6 +4,7 @@
 
 using namespace cf;
 
+// expect: borg condition: a precondition, postcondition or exception must be a bool condition
 #ifdef BORG_EXPECT_FAILURE
 constexpr borg::named_condition c{"cup.count", mem::count};
 #else

@@ -3,6 +3,7 @@
 
 using namespace cf;
 
+// expect: borg condition: unary '-' needs a number
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = -mem::holding;
 #else

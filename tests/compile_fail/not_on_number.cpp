@@ -3,6 +3,7 @@
 
 using namespace cf;
 
+// expect: borg condition: 'not' (!) needs a bool
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = !mem::count;
 #else

@@ -3,6 +3,7 @@
 
 using namespace cf;
 
+// expect: borg condition: '<', '<=', '>' and '>=' compare numbers only (int or float)
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = mem::holding < true;
 #else

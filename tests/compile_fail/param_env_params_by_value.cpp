@@ -8,6 +8,7 @@ constexpr auto object = borg::param<"object", &params::object>;
 
 struct environment {
     cf::params p{.urgent = true, .object = "cup"};
+// expect: borg condition: env.params() must return a reference to the parameter struct
 #ifdef BORG_EXPECT_FAILURE
     cf::params params() const { return p; }
 #else

@@ -8,6 +8,7 @@ struct other_params {
 };
 
 struct environment {
+// expect: borg condition: 'self.<parameter>' is evaluated for a behavior whose parameter struct is not the one the parameter belongs to
 #ifdef BORG_EXPECT_FAILURE
     other_params p{};
     const other_params& params() const { return p; }

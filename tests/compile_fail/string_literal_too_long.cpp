@@ -3,6 +3,7 @@
 
 using namespace cf;
 
+// expect: borg::string: the literal is longer than the string's capacity
 #ifdef BORG_EXPECT_FAILURE
 constexpr params p{.object = "a paper cup"};
 #else

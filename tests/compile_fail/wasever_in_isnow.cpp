@@ -4,6 +4,8 @@
 using namespace cf;
 using namespace borg::conditions;
 
+// expect: borg condition: m.isnow(...) / m.wasever(...) cannot contain another memory query
+// errors: 2 (the condition that uses the refused query follows)
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = isnow(wasever(mem::holding));
 #else

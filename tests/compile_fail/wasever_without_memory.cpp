@@ -4,6 +4,7 @@
 using namespace cf;
 using namespace borg::conditions;
 
+// expect: borg condition: m.isnow(...) / m.wasever(...) around something that reads no memory key
 #ifdef BORG_EXPECT_FAILURE
 constexpr auto c = wasever(lit(1) == 1);
 #else

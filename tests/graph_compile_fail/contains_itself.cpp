@@ -5,6 +5,7 @@ struct gcf::loop_a_1 {
     static constexpr auto children = borg::children(borg::declare_child<gcf::loop_b>("b", {}, borg::always));
 };
 struct gcf::loop_b_1 {
+// expect: borg graph: a behavior contains itself
 #ifdef BORG_EXPECT_FAILURE
     static constexpr auto children = borg::children(borg::declare_child<gcf::loop_a>("a", {}, borg::always));
 #else

@@ -10,6 +10,7 @@ struct gcf::needs_child_without {
 
 int main() {
     borg::executive<gcf::needs_child> exec;
+// expect: borg memory: the value written has the wrong type for this key
 #ifdef BORG_EXPECT_FAILURE
     exec.memory().write<gcf::keys::flag>(1.5, 0.0);  // flag is a bool
 #else

@@ -1,6 +1,8 @@
 // An implementation listed in behaviors.config with no C++ type.
 #include "implementations.hpp"
 
+// expect: borg graph: an implementation listed in behaviors.config has no C++ type
+// errors: 2 (the implementation state then holds an incomplete type)
 #ifndef BORG_EXPECT_FAILURE
 struct gcf::needs_child_with {
     static constexpr auto children = borg::children(borg::declare_child<gcf::leaf>("helper", {}, borg::always));

@@ -5,6 +5,7 @@ struct gcf::needs_child_with {
     static constexpr auto children = borg::children(borg::declare_child<gcf::leaf>("helper", {}, borg::always));
 };
 struct gcf::needs_child_without {
+// expect: borg graph: a condition names a child that this implementation does not have
 #ifdef BORG_EXPECT_FAILURE
     static constexpr auto children = borg::children(borg::declare_child<gcf::leaf>("helpr", {}, borg::always));
 #else

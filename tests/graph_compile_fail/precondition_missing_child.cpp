@@ -2,6 +2,7 @@
 #include "implementations.hpp"
 
 struct gcf::parent_1 {
+// expect: borg graph: a condition names a child that this implementation does not have
 #ifdef BORG_EXPECT_FAILURE
     static constexpr auto second_starts = borg::when(borg::child<"frist">.finished());
 #else
