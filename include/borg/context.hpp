@@ -34,6 +34,25 @@ struct failed_child {
     }
 };
 
+namespace detail {
+/// What ctx.child(c) gives for a child the implementation does not have,
+/// after implementation_has_child has failed the build: a handle that
+/// accepts every call, so that the mistake is reported once.
+struct missing_child {
+    [[nodiscard]] constexpr borg::status status() const noexcept { return borg::status::idle; }
+    [[nodiscard]] constexpr bool finished() const noexcept { return false; }
+    [[nodiscard]] constexpr bool running() const noexcept { return false; }
+    [[nodiscard]] constexpr bool failed() const noexcept { return false; }
+    [[nodiscard]] constexpr std::span<const failure_reason> reasons() const noexcept { return {}; }
+    [[nodiscard]] constexpr no_child_params params() const noexcept { return {}; }
+    [[nodiscard]] constexpr std::string_view implementation_name() const noexcept { return {}; }
+    constexpr void set_params(const auto&) noexcept {}
+    constexpr void stop_in_case_of_exception(bool) noexcept {}
+    void restart() {}
+    void stop() {}
+};
+}  // namespace detail
+
 /// One child of the running implementation, by its declared name.
 template <class Child, class RT>
 class child_handle {
@@ -122,9 +141,13 @@ public:
     [[nodiscard]] constexpr auto child() noexcept {
         static_assert(implementation_has_child<B, I, Name>::value);
         constexpr std::size_t k = child_index<I, Name>();
-        auto& instance = detail::child_at<k>(state_.children);
-        using C = typename std::remove_reference_t<decltype(instance)>::behavior;
-        return child_handle<C, RT>{instance, rt_};
+        if constexpr (k == no_such_child) {
+            return detail::missing_child{};  // not reached: the build fails above, with that one error
+        } else {
+            auto& instance = detail::child_at<k>(state_.children);
+            using C = typename std::remove_reference_t<decltype(instance)>::behavior;
+            return child_handle<C, RT>{instance, rt_};
+        }
     }
     /// New parameters for the child: `ctx.set_params(borg::child<"reach">, {.target = 2})`;
     /// its conditions see them from its next tick on.

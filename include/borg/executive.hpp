@@ -184,12 +184,14 @@ public:
     template <class B>
     [[nodiscard]] constexpr auto& selector(const B&) noexcept {
         static_assert(detail::list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
-        return selector<B>();
+        if constexpr (detail::list_contains_v<behaviors, B>) return selector<B>();
+        else return selector<Root>();  // not reached: the build fails above, with that one error
     }
     template <class B>
     [[nodiscard]] constexpr const auto& selector(const B&) const noexcept {
         static_assert(detail::list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
-        return static_cast<const selector_slot<B>&>(selectors_).selector;
+        if constexpr (detail::list_contains_v<behaviors, B>) return static_cast<const selector_slot<B>&>(selectors_).selector;
+        else return static_cast<const selector_slot<Root>&>(selectors_).selector;  // not reached, as above
     }
 
     /// Calls f(behavior_name, implementation_names, selector) for each behavior of the graph.

@@ -150,29 +150,33 @@ public:
     template <class Key, class V>
     constexpr write_status write(const V& v, seconds at) noexcept {
         static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
-        using T = typename Key::type;
-        static_assert(detail::writable_as_v<T, V>,
-                      "borg memory: the value written has the wrong type for this key (bool keys take bool, "
-                      "int keys integers, float keys numbers, string keys text, enumeration keys that enumeration)");
-        auto& slot = static_cast<detail::key_slot<Key>&>(slots_);
-        if constexpr (std::is_same_v<T, double>) {
-            if (std::isnan(static_cast<double>(v))) return refuse(write_status::refused_nan);
-            slot.value = static_cast<double>(v);
-        } else if constexpr (std::is_same_v<T, std::int64_t>) {
-            using U = std::remove_cvref_t<V>;
-            if constexpr (std::is_unsigned_v<U> && sizeof(U) >= sizeof(std::int64_t)) {
-                if (v > static_cast<U>(INT64_MAX)) return refuse(write_status::refused_out_of_range);
-            }
-            slot.value = static_cast<std::int64_t>(v);
-        } else if constexpr (is_borg_string_v<T>) {
-            if (!slot.value.assign(std::string_view{v})) return refuse(write_status::refused_too_long);
+        if constexpr (!detail::list_contains_v<keys, Key>) {
+            return write_status::ok;  // not reached: the build fails above, with that one error
         } else {
-            slot.value = v;
+            using T = typename Key::type;
+            static_assert(detail::writable_as_v<T, V>,
+                          "borg memory: the value written has the wrong type for this key (bool keys take bool, "
+                          "int keys integers, float keys numbers, string keys text, enumeration keys that enumeration)");
+            auto& slot = static_cast<detail::key_slot<Key>&>(slots_);
+            if constexpr (std::is_same_v<T, double>) {
+                if (std::isnan(static_cast<double>(v))) return refuse(write_status::refused_nan);
+                slot.value = static_cast<double>(v);
+            } else if constexpr (std::is_same_v<T, std::int64_t>) {
+                using U = std::remove_cvref_t<V>;
+                if constexpr (std::is_unsigned_v<U> && sizeof(U) >= sizeof(std::int64_t)) {
+                    if (v > static_cast<U>(INT64_MAX)) return refuse(write_status::refused_out_of_range);
+                }
+                slot.value = static_cast<std::int64_t>(v);
+            } else if constexpr (is_borg_string_v<T>) {
+                if (!slot.value.assign(std::string_view{v})) return refuse(write_status::refused_too_long);
+            } else {
+                slot.value = v;
+            }
+            slot.written_at = at;
+            slot.written = true;
+            update_latches<Key>();
+            return write_status::ok;
         }
-        slot.written_at = at;
-        slot.written = true;
-        update_latches<Key>();
-        return write_status::ok;
     }
 
     template <class Key, class V>
@@ -217,9 +221,13 @@ public:
     template <class Key>
     [[nodiscard]] constexpr std::optional<typename Key::type> value() const noexcept {
         static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
-        const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
-        if (!slot.written) return std::nullopt;
-        return slot.value;
+        if constexpr (detail::list_contains_v<keys, Key>) {
+            const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
+            if (!slot.written) return std::nullopt;
+            return slot.value;
+        } else {
+            return std::nullopt;  // not reached: the build fails above, with that one error
+        }
     }
     template <fixed_string Name>
     [[nodiscard]] constexpr auto value() const noexcept {
@@ -237,9 +245,13 @@ public:
         if constexpr (memory_key_argument<KeyArg>) {
             using Key = key_of_argument_t<KeyArg>;
             static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
-            const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
-            if (!slot.written) return std::optional<typename Key::type>{};
-            return std::optional<typename Key::type>{slot.value};
+            if constexpr (detail::list_contains_v<keys, Key>) {
+                const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
+                if (!slot.written) return std::optional<typename Key::type>{};
+                return std::optional<typename Key::type>{slot.value};
+            } else {
+                return std::optional<typename Key::type>{};  // not reached: the build fails above
+            }
         }
     }
 
@@ -247,7 +259,8 @@ public:
     template <class Key>
     [[nodiscard]] constexpr seconds written_at() const noexcept {
         static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
-        return static_cast<const detail::key_slot<Key>&>(slots_).written_at;
+        if constexpr (detail::list_contains_v<keys, Key>) return static_cast<const detail::key_slot<Key>&>(slots_).written_at;
+        else return never;  // not reached: the build fails above, with that one error
     }
     template <fixed_string Name>
     [[nodiscard]] constexpr seconds written_at() const noexcept {
