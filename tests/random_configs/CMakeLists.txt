@@ -11,8 +11,8 @@ find_program(BORG_RANDOM_GXX NAMES g++ REQUIRED)
 find_program(BORG_RANDOM_CLANGXX NAMES clang++ clang++-14 REQUIRED)
 set(BORG_RANDOM_CONFIG_SEEDS "1-40" CACHE STRING "Seeds the random_configs test runs (run.py --seeds)")
 
+# (selftest.py gives run.py its own --borg-gen: a broken one)
 set(run_options
-  --borg-gen $<TARGET_FILE:borg-gen>
   --include ${PROJECT_SOURCE_DIR}/include
   --gxx ${BORG_RANDOM_GXX} --clangxx ${BORG_RANDOM_CLANGXX}
   --jobs 2)
@@ -24,7 +24,7 @@ add_test(NAME random_configs
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/run.py
     --seeds ${BORG_RANDOM_CONFIG_SEEDS} --regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions
     --work ${CMAKE_CURRENT_BINARY_DIR}/work --findings ${CMAKE_CURRENT_BINARY_DIR}/findings
-    ${run_options})
+    --borg-gen $<TARGET_FILE:borg-gen> ${run_options})
 set_tests_properties(random_configs PROPERTIES LABELS "generator;random-configs" TIMEOUT 1200)
 
 # The runner itself: a plain config passes, and a borg-gen that crashes, hangs,

@@ -483,6 +483,7 @@ def main():
 
     failed = [c for c in cases if c.outcome == "failed"]
     for c in failed:
+        c.message = c.message.replace(work + os.sep, "")  # the case's files are named without the work directory
         path = save_case(c, findings)
         if args.save_regressions and c.seed is not None and c.source is None:
             save_case(c, args.regressions or DEFAULT_REGRESSIONS)
