@@ -48,7 +48,7 @@ function(borg_add_compile_fail_cases prefix)
     endif()
     math(EXPR count "${count} + 1")
     add_test(NAME ${prefix}.${case}
-      COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DFLAGS=${fail_flags} -DSOURCE=${source}
+      COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DCOMPILER_ID=${CMAKE_CXX_COMPILER_ID} -DFLAGS=${fail_flags} -DSOURCE=${source}
               -DMODE=fail -P ${BORG_COMPILE_FAIL_RUNNER})
     add_test(NAME ${prefix}.${case}.control
       COMMAND ${CMAKE_COMMAND} -DCOMPILER=${CMAKE_CXX_COMPILER} -DFLAGS=${control_flags} -DSOURCE=${source}

@@ -5,6 +5,7 @@
 using namespace cf;
 
 // expect: borg condition: a precondition, postcondition or exception must be a bool condition
+// clang errors: 2 (the condition then used is incomplete)
 #ifdef BORG_EXPECT_FAILURE
 constexpr borg::named_condition c{"cup.count", mem::count};
 #else

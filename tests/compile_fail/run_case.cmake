@@ -105,6 +105,15 @@ string(REGEX MATCH "\n// errors: ([0-9]+)" declared "\n${text}")
 if(declared)
   set(error_limit ${CMAKE_MATCH_1})
 endif()
+# The same for one compiler (`// clang errors: N`): clang takes a class
+# whose static_assert failed for incomplete, so reading its value where the
+# message is raised is one more error there.
+if(COMPILER_ID STREQUAL "Clang" OR COMPILER MATCHES "clang")
+  string(REGEX MATCH "\n// clang errors: ([0-9]+)" declared "\n${text}")
+  if(declared)
+    set(error_limit ${CMAKE_MATCH_1})
+  endif()
+endif()
 string(REGEX MATCHALL "(^|\n)[^\n]*: error: " errors "${output}")
 list(LENGTH errors error_count)
 if(NOT error_count EQUAL error_limit)

@@ -6,6 +6,7 @@ struct gcf::needs_child_with {
 };
 struct gcf::needs_child_without {
 // expect: borg graph: a condition names a child that this implementation does not have
+// clang errors: 2 (the child lookup reads the value of the class that fails)
 #ifdef BORG_EXPECT_FAILURE
     static constexpr auto children = borg::children(borg::declare_child<gcf::leaf>("helpr", {}, borg::always));
 #else

@@ -3,6 +3,7 @@
 
 struct gcf::parent_1 {
 // expect: borg graph: a condition names a child that this implementation does not have
+// clang errors: 2 (the child lookup reads the value of the class that fails)
 #ifdef BORG_EXPECT_FAILURE
     static constexpr auto second_starts = borg::when(borg::child<"frist">.finished());
 #else

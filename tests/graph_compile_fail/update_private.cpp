@@ -3,12 +3,12 @@
 
 // expect: borg implementation: update exists but cannot be called as update(ctx) with the implementation's context
 #ifdef BORG_EXPECT_FAILURE
-class gcf::parent_1 {
+struct gcf::parent_1 {
+private:
     void update(auto&) {}
 };
 #else
-class gcf::parent_1 {
-public:
+struct gcf::parent_1 {
     void update(auto&) {}
 };
 #endif
