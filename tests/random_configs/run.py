@@ -196,17 +196,19 @@ def fail(case, detail, message):
 # --------------------------------------------------------------------- compiling
 
 def stub(case, name, index):
-    """The implementation `name`: empty, or with hooks; which one depends on the seed."""
+    """The implementation `name`: empty, or with hooks; which one depends on the seed.
+    A hook named like the struct itself would be its constructor: left out."""
     kind = (case.stub_seed * 31 + index * 7) % 4
-    qualified = "%s::%s" % (case.namespace, name)
-    if kind == 0 or kind == 1:
-        return "struct %s {};\n" % qualified
+    members = []
     if kind == 2:
-        return ("struct %s {\n    void update(auto& ctx) {\n        if (ctx.elapsed() > 0.7) ctx.set_failed(\"stub gave up\");\n"
-                "    }\n};\n" % qualified)
-    return ("struct %s {\n    int started = 0;\n    void on_start(auto&) { ++started; }\n"
-            "    void update(auto& ctx) { (void)ctx.params(); (void)ctx.now(); }\n    void on_stop(auto&) { --started; }\n};\n"
-            % qualified)
+        members = [("update", "    void update(auto& ctx) {\n        if (ctx.elapsed() > 0.7) ctx.set_failed(\"stub gave up\");\n    }\n")]
+    elif kind == 3:
+        members = [("on_start", "    void on_start(auto& ctx) { (void)ctx.now(); }\n"),
+                   ("update", "    void update(auto& ctx) { (void)ctx.params(); (void)ctx.elapsed(); }\n"),
+                   ("on_stop", "    void on_stop(auto&) {}\n")]
+    members = [text for member, text in members if member != name]
+    qualified = "%s::%s" % (case.namespace, name)
+    return "struct %s {%s};\n" % (qualified, ("\n" + "".join(members)) if members else "")
 
 
 def translation_unit(cases, ticks):
