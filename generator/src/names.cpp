@@ -45,6 +45,37 @@ bool is_one_of(std::string_view s, const std::vector<std::string_view>& names) {
     return std::find(names.begin(), names.end(), s) != names.end();
 }
 
+/// At most one insertion, deletion, substitution or swap of neighbours turns a into b.
+bool within_one_edit(std::string_view a, std::string_view b) {
+    if (a.size() > b.size()) std::swap(a, b);
+    if (b.size() - a.size() > 1) return false;
+    std::size_t i = 0;
+    while (i < a.size() && a[i] == b[i]) ++i;
+    if (i == a.size()) return true;  // equal, or b has one more at the end
+    if (a.size() == b.size())
+        return a.substr(i + 1) == b.substr(i + 1) ||
+               (i + 1 < a.size() && a[i] == b[i + 1] && a[i + 1] == b[i] && a.substr(i + 2) == b.substr(i + 2));
+    return a.substr(i) == b.substr(i + 1);
+}
+
+/// s in lower case, without '_': onStart, On_Start and on_start are one.
+std::string folded(std::string_view s) {
+    std::string out;
+    for (char c : s)
+        if (c != '_') out += static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return out;
+}
+
+/// The hook an implementation's name is or looks like (update, on_start,
+/// on_stop), or empty. Its C++ class has that name as its injected class
+/// name, which borg's check of implementations takes for a member of that
+/// name: a hook it cannot call (a constructor), or a hook misspelt.
+std::string_view hook_named_like(std::string_view name) {
+    for (std::string_view hook : {"update", "on_start", "on_stop"})
+        if (within_one_edit(name, hook) || folded(name) == folded(hook)) return hook;
+    return {};
+}
+
 }  // namespace
 
 bool is_identifier(std::string_view s) noexcept {
@@ -174,6 +205,12 @@ void check_generated_names(const config& cfg, const std::string& namespace_name,
         behavior_name_free[bi] = identifier_problem(b.name).empty() && claim(b.name, "behavior '" + b.name + "'", b.where);
         if (behavior_name_free[bi]) claim(b.name + "_params", "the parameters of behavior '" + b.name + "'", b.where);
         for (auto& i : b.implementations) {
+            if (const std::string_view hook = hook_named_like(i.name); !hook.empty()) {
+                diag.error(i.where, "implementation name '" + i.name + "' is, or is one edit from, the hook name '" +
+                                        std::string(hook) + "'; the class would have that name as a member (its own "
+                                        "name), which borg takes for a hook it cannot call or a misspelt one");
+                continue;
+            }
             if (claim(i.name, "implementation '" + i.name + "' of behavior '" + b.name + "'", i.where))
                 claim(i.name + "_declaration", "the declaration of implementation '" + i.name + "'", i.where);
         }

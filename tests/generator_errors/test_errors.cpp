@@ -1178,6 +1178,24 @@ children = [ { name = "std", behavior = "b" } ]
                        {16, 23, "child name 'std' is the name of namespace std"}});
     }
 
+    TEST_CASE("an implementation named like a hook, or one edit from one") {
+        // The class's own name is a member of it for C++ (the injected class
+        // name): borg's hook check would take it for the hook or a misspelt one.
+        expect_errors(R"~(
+[a]
+postcondition = "True"
+implementations = ["on_start", "udpate", "onStop", "update_1", "updates_x"]
+[b]
+postcondition = "True"
+implementations = ["Update", "on_stp"]
+)~",
+                      {{3, 20, "implementation name 'on_start' is, or is one edit from, the hook name 'on_start'"},
+                       {3, 32, "implementation name 'udpate' is, or is one edit from, the hook name 'update'"},
+                       {3, 42, "implementation name 'onStop' is, or is one edit from, the hook name 'on_stop'"},
+                       {6, 20, "implementation name 'Update' is, or is one edit from, the hook name 'update'"},
+                       {6, 30, "implementation name 'on_stp' is, or is one edit from, the hook name 'on_stop'"}});
+    }
+
     TEST_CASE("a behavior named like a member of every behavior's struct") {
         expect_errors(R"~(
 [name]
