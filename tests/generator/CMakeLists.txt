@@ -56,7 +56,7 @@ add_test(NAME generator.hostile_names
     "-DSTDS=c++20|gnu++20"
     -DWORK=${CMAKE_CURRENT_BINARY_DIR}/hostile_names
     -P ${CMAKE_CURRENT_SOURCE_DIR}/hostile_names.cmake)
-set_tests_properties(generator.hostile_names PROPERTIES LABELS generator)
+set_tests_properties(generator.hostile_names PROPERTIES LABELS "generator;both-compilers")
 
 # borg-gen's list of macros (generator/src/macro_names.inc) holds every macro
 # the compiler of this build defines with the standard library and borg's
