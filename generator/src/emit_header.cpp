@@ -297,6 +297,8 @@ private:
         out_ += "// The implementations: C++ types you write, one per name in behaviors.config.\n\n";
         for (auto& b : cfg_.behaviors)
             for (auto& i : b.implementations) out_ += "struct " + i.name + ";  // implements " + b.name + "\n";
+        out_ += "\n// The behaviors, defined below (each implementation's declaration names its behavior).\n\n";
+        for (auto& b : cfg_.behaviors) out_ += "struct " + b.name + ";\n";
         out_ += "\n";
     }
 
@@ -356,6 +358,7 @@ private:
                 out_ += "    static constexpr std::string_view name = " + cpp_string(impl.name) + ";\n";
                 out_ += "    static constexpr std::string_view description = " + string_view_literal(impl.description) + ";\n";
                 out_ += "    using type = " + ns_ + "::" + impl.name + ";\n";
+                out_ += "    using behavior = " + ns_ + "::" + b.name + ";\n";
                 out_ += "    static constexpr bool children_declared = " + std::string(impl.children_declared ? "true" : "false") + ";\n";
                 out_ += "    static constexpr auto children = boost::hana::make_tuple(";
                 for (std::size_t ci = 0; ci != impl.children.size(); ++ci) {

@@ -13,7 +13,17 @@
 # "g++-11;clang++-15;clang++-16"), each checked in every C++ standard of
 # BORG_MATRIX_STANDARDS (20;23 by default), or in those an entry names
 # ("g++-12@23"), with -Werror added:
-#   matrix.<compiler>.c++<std>.headers.<path>   the same check
+#   matrix.<compiler>.c++<std>.headers.<path>   the same check, for the compilers
+#                                               of BORG_MATRIX_HEADERS_ALONE (those
+#                                               with a standard library of their
+#                                               own, g++-11: what a header must
+#                                               include itself can differ there)
+#   matrix.<compiler>.c++<std>.headers          every public header in one
+#                                               translation unit, for the others
+#                                               (the same code, so the same
+#                                               warnings; which includes a header
+#                                               needs is the suites' check, with
+#                                               the same libstdc++)
 #   matrix.<compiler>.c++<std>.walk_and_grab    examples/walk_and_grab compiled
 #                                               (-O2, to an object file) with the
 #                                               header borg-gen made for it
@@ -23,6 +33,8 @@
 set(BORG_COMPILER_MATRIX "" CACHE STRING
   "Further compilers that compile every public header alone and examples/walk_and_grab (tests matrix.*)")
 set(BORG_MATRIX_STANDARDS "20;23" CACHE STRING "C++ standards of the compiler matrix")
+set(BORG_MATRIX_HEADERS_ALONE "g++-11" CACHE STRING
+  "Compilers of the matrix that compile each public header alone (the others: all in one translation unit)")
 
 file(GLOB_RECURSE borg_public_headers CONFIGURE_DEPENDS
   RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/borg/*.hpp)
@@ -83,6 +95,23 @@ endfunction()
 
 borg_add_header_tests(headers. ${CMAKE_CXX_COMPILER} ${CMAKE_CXX_STANDARD} headers ${BORG_WARNINGS})
 
+# Every public header in one translation unit (the matrix's check for most compilers).
+set(borg_all_headers_source ${CMAKE_CURRENT_BINARY_DIR}/all_public_headers.cpp)
+set(borg_all_headers_text "// Every public header of borg (tests/headers/CMakeLists.txt writes this file).\n")
+foreach(header IN LISTS borg_public_headers)
+  string(APPEND borg_all_headers_text "#include <${header}>\n")
+endforeach()
+string(APPEND borg_all_headers_text "int main() { return 0; }\n")
+file(CONFIGURE OUTPUT ${borg_all_headers_source} CONTENT "${borg_all_headers_text}")
+
+# borg_add_all_headers_test(<name> <compiler> <std> <labels> <flags...>)
+function(borg_add_all_headers_test name compiler std labels)
+  borg_std_flag(std_flag ${compiler} ${std})
+  add_test(NAME ${name}
+    COMMAND ${compiler} ${std_flag} -fsyntax-only ${ARGN} ${borg_hdr_include_flags} ${borg_all_headers_source})
+  set_tests_properties(${name} PROPERTIES LABELS "${labels}")
+endfunction()
+
 # ---------------------------------------------------------------- the matrix
 set(borg_matrix_warnings ${BORG_WARNINGS})
 if(NOT "-Werror" IN_LIST borg_matrix_warnings)
@@ -103,7 +132,11 @@ foreach(entry IN LISTS BORG_COMPILER_MATRIX)
   set(path ${borg_matrix_path_${compiler}})
   foreach(std IN LISTS standards)
     set(prefix matrix.${compiler}.c++${std})
-    borg_add_header_tests(${prefix}.headers. ${path} ${std} "matrix;headers" ${borg_matrix_warnings})
+    if(compiler IN_LIST BORG_MATRIX_HEADERS_ALONE)
+      borg_add_header_tests(${prefix}.headers. ${path} ${std} "matrix;headers" ${borg_matrix_warnings})
+    else()
+      borg_add_all_headers_test(${prefix}.headers ${path} ${std} "matrix;headers" ${borg_matrix_warnings})
+    endif()
     if(TARGET walk_and_grab)
       # The example as its own build compiles it, with this compiler and
       # standard; the header is the one borg-gen wrote for the example.

@@ -155,11 +155,21 @@ struct close_gripper_1;  // implements close_gripper
 struct walk_and_grab_1;  // implements walk_and_grab
 struct follow_me_1;  // implements follow_me
 
+// The behaviors, defined below (each implementation's declaration names its behavior).
+
+struct goto_location;
+struct grab_object;
+struct approach_object;
+struct close_gripper;
+struct walk_and_grab;
+struct follow_me;
+
 /// Implementation 'goto_location_direct' of behavior 'goto_location'.
 struct goto_location_direct_declaration {
     static constexpr std::string_view name = "goto_location_direct";
     static constexpr std::string_view description = "";
     using type = ::golden::goto_location_direct;
+    using behavior = ::golden::goto_location;
     static constexpr bool children_declared = false;
     static constexpr auto children = boost::hana::make_tuple();
 };
@@ -169,6 +179,7 @@ struct goto_location_waypoints_declaration {
     static constexpr std::string_view name = "goto_location_waypoints";
     static constexpr std::string_view description = "";
     using type = ::golden::goto_location_waypoints;
+    using behavior = ::golden::goto_location;
     static constexpr bool children_declared = false;
     static constexpr auto children = boost::hana::make_tuple();
 };
@@ -202,6 +213,7 @@ struct approach_object_1_declaration {
     static constexpr std::string_view name = "approach_object_1";
     static constexpr std::string_view description = "";
     using type = ::golden::approach_object_1;
+    using behavior = ::golden::approach_object;
     static constexpr bool children_declared = false;
     static constexpr auto children = boost::hana::make_tuple();
 };
@@ -235,6 +247,7 @@ struct close_gripper_1_declaration {
     static constexpr std::string_view name = "close_gripper_1";
     static constexpr std::string_view description = "";
     using type = ::golden::close_gripper_1;
+    using behavior = ::golden::close_gripper;
     static constexpr bool children_declared = false;
     static constexpr auto children = boost::hana::make_tuple();
 };
@@ -264,6 +277,7 @@ struct grab_object_1_declaration {
     static constexpr std::string_view name = "grab_object_1";
     static constexpr std::string_view description = "Approach, open the gripper, close it.";
     using type = ::golden::grab_object_1;
+    using behavior = ::golden::grab_object;
     static constexpr bool children_declared = true;
     static constexpr auto children = boost::hana::make_tuple(
         borg::declare_child<::golden::approach_object>(
@@ -311,6 +325,7 @@ struct walk_and_grab_1_declaration {
     static constexpr std::string_view name = "walk_and_grab_1";
     static constexpr std::string_view description = "";
     using type = ::golden::walk_and_grab_1;
+    using behavior = ::golden::walk_and_grab;
     static constexpr bool children_declared = true;
     static constexpr auto children = boost::hana::make_tuple(
         borg::declare_child<::golden::grab_object>(
@@ -357,6 +372,7 @@ struct follow_me_1_declaration {
     static constexpr std::string_view name = "follow_me_1";
     static constexpr std::string_view description = "";
     using type = ::golden::follow_me_1;
+    using behavior = ::golden::follow_me;
     static constexpr bool children_declared = false;
     static constexpr auto children = boost::hana::make_tuple();
 };

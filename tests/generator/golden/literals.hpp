@@ -111,11 +111,17 @@ struct parent_params {
 struct leaf_1;  // implements leaf
 struct parent_cpp;  // implements parent
 
+// The behaviors, defined below (each implementation's declaration names its behavior).
+
+struct leaf;
+struct parent;
+
 /// Implementation 'leaf_1' of behavior 'leaf'.
 struct leaf_1_declaration {
     static constexpr std::string_view name = "leaf_1";
     static constexpr std::string_view description = "";
     using type = ::golden::leaf_1;
+    using behavior = ::golden::leaf;
     static constexpr bool children_declared = false;
     static constexpr auto children = boost::hana::make_tuple();
 };
@@ -161,6 +167,7 @@ struct parent_cpp_declaration {
     static constexpr std::string_view name = "parent_cpp";
     static constexpr std::string_view description = "One implementation whose children are declared here.";
     using type = ::golden::parent_cpp;
+    using behavior = ::golden::parent;
     static constexpr bool children_declared = true;
     static constexpr auto children = boost::hana::make_tuple(
         borg::declare_child<::golden::leaf>(
