@@ -3,6 +3,24 @@ find_package(doctest REQUIRED)
 add_library(borg_doctest_main OBJECT support/doctest_main.cpp)
 target_link_libraries(borg_doctest_main PUBLIC doctest::doctest)
 
+# Flags that find Boost's headers for a compiler run outside a target (the
+# compile-fail cases, the header checks, the documentation's code): -isystem
+# for each of Boost's include directories the compiler does not search anyway
+# (`-isystem /usr/include` would break libstdc++'s #include_next).
+set(BORG_TEST_BOOST_FLAGS "")
+set(borg_test_boost_dirs "")
+if(TARGET Boost::headers)
+  get_target_property(borg_test_boost_dirs Boost::headers INTERFACE_INCLUDE_DIRECTORIES)
+endif()
+if(NOT borg_test_boost_dirs)
+  set(borg_test_boost_dirs ${Boost_INCLUDE_DIRS})
+endif()
+foreach(dir IN LISTS borg_test_boost_dirs)
+  if(dir AND NOT dir IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES AND NOT dir STREQUAL "/usr/include")
+    list(APPEND BORG_TEST_BOOST_FLAGS -isystem ${dir})
+  endif()
+endforeach()
+
 # borg_add_doctest(<name> SOURCES <files...> LABELS <labels...> [LIBRARIES <libs...>])
 # One doctest executable registered as one CTest test with the given labels.
 function(borg_add_doctest name)

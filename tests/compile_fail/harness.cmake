@@ -13,24 +13,11 @@ set(BORG_COMPILE_FAIL_RUNNER ${CMAKE_CURRENT_LIST_DIR}/run_case.cmake)
 
 function(borg_add_compile_fail_cases prefix)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "INCLUDES;NOT_CASES")
-  # Boost's headers, unless the compiler searches that directory anyway
-  # (`-isystem /usr/include` would break libstdc++'s #include_next).
-  set(boost_dirs "")
-  if(TARGET Boost::headers)
-    get_target_property(boost_dirs Boost::headers INTERFACE_INCLUDE_DIRECTORIES)
-  endif()
-  if(NOT boost_dirs)
-    set(boost_dirs ${Boost_INCLUDE_DIRS})
-  endif()
   set(flags -std=c++20 -fsyntax-only -I${PROJECT_SOURCE_DIR}/include)
   foreach(dir IN LISTS ARG_INCLUDES)
     list(APPEND flags -I${dir})
   endforeach()
-  foreach(dir IN LISTS boost_dirs)
-    if(NOT dir IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES AND NOT dir STREQUAL "/usr/include")
-      list(APPEND flags -isystem ${dir})
-    endif()
-  endforeach()
+  list(APPEND flags ${BORG_TEST_BOOST_FLAGS})  # tests/CMakeLists.txt
   string(REPLACE ";" "\\;" fail_flags "${flags}")
   string(REPLACE ";" "\\;" control_flags "${flags};${BORG_WARNINGS}")
 

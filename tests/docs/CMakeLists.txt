@@ -12,14 +12,9 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 set(borg_docs_boost_flags "")
-if(TARGET Boost::headers)
-  get_target_property(borg_docs_boost_dirs Boost::headers INTERFACE_INCLUDE_DIRECTORIES)
-  foreach(dir IN LISTS borg_docs_boost_dirs)
-    if(dir AND NOT dir IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
-      list(APPEND borg_docs_boost_flags --cxxflag=-isystem${dir})
-    endif()
-  endforeach()
-endif()
+foreach(flag IN LISTS BORG_TEST_BOOST_FLAGS)  # -isystem DIR: one --cxxflag each
+  list(APPEND borg_docs_boost_flags --cxxflag=${flag})
+endforeach()
 set(borg_docs_cxxflags --cxxflag=-std=c++${CMAKE_CXX_STANDARD} --cxxflag=-I${PROJECT_SOURCE_DIR}/include
                        ${borg_docs_boost_flags})
 foreach(flag IN LISTS BORG_WARNINGS)

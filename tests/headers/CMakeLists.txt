@@ -44,21 +44,7 @@ if(NOT borg_public_headers)
   message(FATAL_ERROR "tests/headers: no public header found under ${PROJECT_SOURCE_DIR}/include/borg")
 endif()
 
-# Boost's headers, unless the compiler searches that directory anyway
-# (`-isystem /usr/include` would break libstdc++'s #include_next).
-set(borg_hdr_boost_dirs "")
-if(TARGET Boost::headers)
-  get_target_property(borg_hdr_boost_dirs Boost::headers INTERFACE_INCLUDE_DIRECTORIES)
-endif()
-if(NOT borg_hdr_boost_dirs)
-  set(borg_hdr_boost_dirs ${Boost_INCLUDE_DIRS})
-endif()
-set(borg_hdr_include_flags -I${PROJECT_SOURCE_DIR}/include)
-foreach(dir IN LISTS borg_hdr_boost_dirs)
-  if(NOT dir IN_LIST CMAKE_CXX_IMPLICIT_INCLUDE_DIRECTORIES)
-    list(APPEND borg_hdr_include_flags -isystem ${dir})
-  endif()
-endforeach()
+set(borg_hdr_include_flags -I${PROJECT_SOURCE_DIR}/include ${BORG_TEST_BOOST_FLAGS})
 
 set(borg_header_alone ${CMAKE_CURRENT_SOURCE_DIR}/header_alone.cpp)
 
