@@ -25,8 +25,11 @@
 #                                               needs is the suites' check, with
 #                                               the same libstdc++)
 #   matrix.<compiler>.c++<std>.walk_and_grab    examples/walk_and_grab compiled
-#                                               (-O2, to an object file) with the
-#                                               header borg-gen made for it
+#                                               with the header borg-gen made for
+#                                               it: g++ at -O2 to an object file
+#                                               (some of its warnings need the
+#                                               optimizer's analysis), clang
+#                                               -fsyntax-only (its warnings do not)
 # (label matrix; the example needs BORG_BUILD_EXAMPLES and the built example's
 # generated header).
 
@@ -129,10 +132,14 @@ foreach(entry IN LISTS BORG_COMPILER_MATRIX)
       get_target_property(example_dir walk_and_grab SOURCE_DIR)
       get_target_property(example_bin walk_and_grab BINARY_DIR)
       borg_std_flag(std_flag ${path} ${std})
+      if(compiler MATCHES "clang")
+        set(build_flags -fsyntax-only)
+      else()
+        set(build_flags -O2 -c -o ${CMAKE_CURRENT_BINARY_DIR}/${prefix}.walk_and_grab.o)
+      endif()
       add_test(NAME ${prefix}.walk_and_grab
-        COMMAND ${path} ${std_flag} -O2 -c ${borg_matrix_warnings} ${borg_hdr_include_flags}
-                -I${example_bin}/borg_generated/walk_and_grab
-                ${example_dir}/main.cpp -o ${CMAKE_CURRENT_BINARY_DIR}/${prefix}.walk_and_grab.o)
+        COMMAND ${path} ${std_flag} ${build_flags} ${borg_matrix_warnings} ${borg_hdr_include_flags}
+                -I${example_bin}/borg_generated/walk_and_grab ${example_dir}/main.cpp)
       set_tests_properties(${prefix}.walk_and_grab PROPERTIES LABELS "matrix;examples")
     endif()
   endforeach()
