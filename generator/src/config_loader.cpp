@@ -1,6 +1,7 @@
 #include "config_loader.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cctype>
 #include <cmath>
 #include <map>
@@ -333,9 +334,11 @@ private:
         }
     }
 
+    /// The keys that make a table a behavior (one the reserved tables cannot have as options).
+    static constexpr std::array<std::string_view, 6> behavior_keys{"postcondition", "exception", "exceptions",
+                                                                   "implementations", "params", "timeout"};
     static bool is_behavior_key(std::string_view k) {
-        return k == "postcondition" || k == "exception" || k == "exceptions" || k == "implementations" ||
-               k == "params" || k == "timeout";
+        return std::find(behavior_keys.begin(), behavior_keys.end(), k) != behavior_keys.end();
     }
 
     /// A reserved table written as a behavior ([memory] with a postcondition):
@@ -345,7 +348,7 @@ private:
     /// key `timeout = "float"`, an enumeration `params = ["a", "b"]`.
     template <class IsEntry>
     bool reserved_as_behavior(const toml::table& t, const char* name, const char* meaning, IsEntry is_entry) {
-        for (const char* k : {"postcondition", "exception", "exceptions", "implementations", "params", "timeout"}) {
+        for (std::string_view k : behavior_keys) {
             if (auto* n = t.get(k); n && !is_entry(*n)) {
                 error(pos_of(*n), std::string("'") + name + "' is a reserved table (" + meaning +
                                       "); a behavior cannot be named '" + name + "'");

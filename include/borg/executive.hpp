@@ -179,6 +179,10 @@ public:
     [[nodiscard]] constexpr auto& selector() noexcept {
         return static_cast<selector_slot<B>&>(selectors_).selector;
     }
+    template <class B>
+    [[nodiscard]] constexpr const auto& selector() const noexcept {
+        return static_cast<const selector_slot<B>&>(selectors_).selector;
+    }
     /// The same, named by an object of B's declaration: `exec.selector(robot::goto_location{})`
     /// (no `.template` where the executive's type depends on a template parameter).
     template <class B>
@@ -190,8 +194,8 @@ public:
     template <class B>
     [[nodiscard]] constexpr const auto& selector(const B&) const noexcept {
         static_assert(detail::list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
-        if constexpr (detail::list_contains_v<behaviors, B>) return static_cast<const selector_slot<B>&>(selectors_).selector;
-        else return static_cast<const selector_slot<Root>&>(selectors_).selector;  // not reached, as above
+        if constexpr (detail::list_contains_v<behaviors, B>) return selector<B>();
+        else return selector<Root>();  // not reached: the build fails above, with that one error
     }
 
     /// Calls f(behavior_name, implementation_names, selector) for each behavior of the graph.
@@ -204,8 +208,7 @@ public:
     template <class F>
     void for_each_selector(F&& f) const {
         detail::for_each_type(behaviors{}, [&]<class B>(std::type_identity<B>) {
-            f(B::name, behavior_instance<B>::implementation_names(),
-              static_cast<const selector_slot<B>&>(selectors_).selector);
+            f(B::name, behavior_instance<B>::implementation_names(), selector<B>());
         });
     }
 
