@@ -11,6 +11,7 @@ borg_add_doctest(test_sim
     test_sensors.cpp
     test_server.cpp
     test_link.cpp
+    test_aria_parity.cpp
   LABELS body
   LIBRARIES Threads::Threads)
 target_compile_definitions(test_sim PRIVATE BORG_SIM_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds"
@@ -28,6 +29,12 @@ set_tests_properties(test_sim_no_exceptions PROPERTIES LABELS body)
 
 borg_add_doctest(test_sim_tcp SOURCES test_tcp.cpp LABELS body LIBRARIES Threads::Threads)
 set_tests_properties(test_sim_tcp PROPERTIES TIMEOUT 60)
+
+# The server under abuse (silent, slow, idle and non-reading clients, a
+# flood, a frozen clock, line noise) and over a pseudo-terminal, in real
+# time: about 25 s in all, each wait bounded.
+borg_add_doctest(test_sim_abuse SOURCES test_abuse.cpp test_pty.cpp LABELS body LIBRARIES Threads::Threads)
+set_tests_properties(test_sim_abuse PROPERTIES TIMEOUT 90)
 
 # The program: bad arguments are refused with a clear message; a good run
 # listens, and SIGINT stops it cleanly.

@@ -30,14 +30,30 @@
 //   before that are ignored.
 // - Commands: PULSE, OPEN, CLOSE, ENABLE, SETA, SETV, SETO, MOVE, ROTATE,
 //   SETRV, VEL, HEAD, DHEAD, CONFIG, DCHEAD, RVEL, SETRA, SONAR, STOP,
-//   DIGOUT, VEL2, GRIPPER, GRIPPERVAL, GRIPREQUEST (0xE0 packets: type 1,
-//   the DIGIN switches, the grasp time), BUMPSTALL (accepted), E_STOP,
-//   SIM_SET_POSE, SIM_RESET, BATTEST. Integer arguments are read by
-//   parse_command (bare forms of OPEN, CLOSE, PULSE, CONFIG and SETO work;
-//   SETO with three ints sets the odometry to them). Everything else,
-//   62 (BATTERYINFO) included, is ignored and counted.
+//   DIGOUT, VEL2, GRIPPER, GRIPPERVAL, GRIPREQUEST, BUMPSTALL (accepted),
+//   E_STOP, SIM_SET_POSE, SIM_RESET, SIM_STAT, BATTEST. Integer arguments
+//   are read by parse_command (bare forms of OPEN, CLOSE, PULSE, CONFIG,
+//   SETO and SIM_STAT work; SETO with three ints sets the odometry to
+//   them). Everything else, 62 (BATTERYINFO) included, is ignored and
+//   counted.
+// - GRIPREQUEST 1 sends one 0xE0 packet (type 1, the DIGIN switches, the
+//   grasp time), 2 one after every SIP, 0 stops them; any other value is
+//   ignored and counted. (ARIA's simulated laser, which it starts when it
+//   believes the robot is a simulator, sends the old SRISim laser setup
+//   36 -90, 37 90, 38 50, 35 2 on these command numbers: 37 90 is not a
+//   request for gripper packets, which ARIA would then have no handler for.)
+// - SIM_STAT (as AMRISim): 1 or bare sends one SIMSTAT (0x62, see
+//   borg/body/arcos/sim_stat.hpp) with the true pose, 2 one before every
+//   SIP, 0 stops them; other values are ignored and counted. Its
+//   intervals are the SIP cycle (simulated and real) and the length of
+//   the last step(); no GPS (quality -1), no odometry error data.
 // - CONFIG is answered at once with a full 0x20 packet: the limits in use,
-//   non-zero tops, the SIP cycle, the watchdog time, a gripper.
+//   non-zero tops, the SIP cycle, the watchdog time, a gripper, and the
+//   serial number (option; "pioneer-sim"). The serial is not "SIM", nor
+//   the name "MobileSim", on purpose: ARIA's ArRobotConnector takes either
+//   for a simulator and then starts a simulated laser (ArSimulatedLaser)
+//   that sends the old laser commands and waits 30 s for laser packets,
+//   and pioneer-sim has no laser.
 // - Watchdog: with no client packet for 2 s (option) the robot brakes to a
 //   stop; the next packet lets it resume its set points.
 // - CLOSE stops the stream, disables the motors, and resets the limits
@@ -59,6 +75,7 @@
 #include "borg/body/arcos/decoder.hpp"
 #include "borg/body/arcos/identity.hpp"
 #include "borg/body/arcos/packet.hpp"
+#include "borg/body/arcos/sim_stat.hpp"
 #include "borg/body/arcos/sip_encoder.hpp"
 #include "borg/sim/geometry.hpp"
 #include "borg/sim/robot.hpp"
@@ -69,6 +86,9 @@ namespace borg::sim {
 struct server_options {
     /// The name in the SYNC2 reply and the CONFIG packet (at most 63 characters).
     std::string_view name = "pioneer-sim";
+    /// The serial number in the CONFIG packet (at most 63 characters; "SIM"
+    /// makes ARIA look for a simulated laser, see above).
+    std::string_view serial = "pioneer-sim";
     seconds cycle = 0.1;      // the SIP cycle, s
     seconds watchdog = 2.0;   // s without a client packet before the robot stops; 0: never
     body::arcos::sip_layout layout = body::arcos::sip_layout::arcos;
@@ -117,6 +137,7 @@ struct server_stats {
     std::uint64_t sips = 0;              // SIPs queued
     std::uint64_t ignored = 0;           // packets ignored (handshake noise, missing arguments)
     std::uint64_t unknown = 0;           // commands not handled (62 included)
+    std::uint64_t sim_stats = 0;         // SIMSTAT packets queued
     std::uint64_t output_dropped = 0;    // packets that did not fit the output queue
     std::uint64_t sessions = 0;          // OPENs
 };
@@ -126,12 +147,16 @@ public:
     static constexpr std::size_t output_capacity = 8192;
     static constexpr std::size_t max_name = 63;
     static constexpr std::uint8_t gripper_packet_type = 0xE0;
+    static constexpr std::uint8_t sim_stat_packet_type = body::arcos::sim_stat_packet_type;
     using observer_fn = void (*)(void* context, const body::arcos::client_command& c, server_state at);
 
     explicit arcos_server(robot& bot, const server_options& o = {}) noexcept : bot_(&bot), opt_(o) {
         const std::string_view n = o.name.substr(0, max_name);
         for (std::size_t i = 0; i != n.size(); ++i) name_[i] = n[i] == '\0' ? '?' : n[i];
         opt_.name = {name_.data(), n.size()};
+        const std::string_view sn = o.serial.substr(0, max_name);
+        for (std::size_t i = 0; i != sn.size(); ++i) serial_[i] = sn[i] == '\0' ? '?' : sn[i];
+        opt_.serial = {serial_.data(), sn.size()};
         cycle_ns_ = to_ns(o.cycle);
         if (cycle_ns_ <= 0) cycle_ns_ = 100'000'000;
         watchdog_ns_ = o.watchdog > 0 ? to_ns(o.watchdog) : 0;
@@ -188,6 +213,7 @@ public:
         step_ns(to_ns(dt));
     }
     void step_ns(std::int64_t ns) noexcept {
+        if (ns > 0) last_step_ns_ = ns;
         while (ns > 0) {
             std::int64_t chunk = ns;
             if (state_ == server_state::open && next_sip_ns_ - now_ns_ < chunk) chunk = next_sip_ns_ - now_ns_;
@@ -262,7 +288,7 @@ public:
             return static_cast<std::uint16_t>(r < 0 ? 0 : (r > 65535 ? 65535 : r));
         };
         c.subclass = p.subclass;
-        c.serial = "SIM";
+        c.serial = opt_.serial;
         c.name = opt_.name;
         c.rot_vel_top = u16(t.rot_vel * rad_to_deg);
         c.trans_vel_top = u16(t.trans_vel * 1000.0);
@@ -285,8 +311,35 @@ public:
         c.rear_bumps = p.rear_bumpers;
         c.firmware_version = "pioneer-sim";
         if (auto pkt = body::arcos::encode_config(c)) return *pkt;
-        c.name = "pioneer-sim";  // cannot happen with names of at most 63 characters
+        c.name = "pioneer-sim";  // cannot happen with names and serials of at most 63 characters
+        c.serial = "pioneer-sim";
         return *body::arcos::encode_config(c);
+    }
+
+    /// The SIMSTAT fields as the server would send them now: the true pose.
+    [[nodiscard]] body::arcos::sim_stat sim_stat() const noexcept {
+        const auto ms16 = [](std::int64_t ns) {
+            const std::int64_t ms = (ns + 500'000) / 1'000'000;
+            return static_cast<std::uint16_t>(ms < 0 ? 0 : (ms > 65535 ? 65535 : ms));
+        };
+        const auto i32 = [](double v) {
+            const double r = std::round(v);
+            if (!(r == r)) return std::int32_t{0};
+            return static_cast<std::int32_t>(r < -2147483647.0 ? -2147483647.0 : (r > 2147483647.0 ? 2147483647.0 : r));
+        };
+        const pose2& t = bot_->true_pose();
+        double th = std::remainder(std::round(t.th * rad_to_deg), 360.0);
+        if (th == -180.0) th = 180.0;
+        body::arcos::sim_stat s;
+        s.sim_interval_ms = ms16(cycle_ns_);
+        s.real_interval_ms = ms16(cycle_ns_);
+        s.last_interval_ms = ms16(last_step_ns_);
+        s.x_mm = i32(t.x * 1000.0);
+        s.y_mm = i32(t.y * 1000.0);
+        s.th_deg = i32(th);
+        s.has_gps = true;  // written, quality -1: no simulated GPS
+        s.has_odometry_error = true;  // written, flag clear: no data
+        return s;
     }
 
 private:
@@ -468,7 +521,11 @@ private:
                 return;
             case command::griprequest:
                 if (!need()) return;
-                grip_packets_ = c.value >= 2;
+                if (c.value < 0 || c.value > 2) {
+                    ++stats_.ignored;
+                    return;
+                }
+                grip_packets_ = c.value == 2;
                 if (c.value == 1) send_gripper_packet();
                 return;
             case command::bumpstall:
@@ -485,6 +542,16 @@ private:
                 b.set_true_pose(b.world_map().start);
                 b.set_odometry();
                 return;
+            case command::sim_stat: {
+                const std::int16_t v2 = c.int_or(1);
+                if (v2 < 0 || v2 > 2) {
+                    ++stats_.ignored;
+                    return;
+                }
+                sim_stat_packets_ = v2 == 2;
+                if (v2 == 1) send_sim_stat();
+                return;
+            }
             case command::battest:
                 if (need()) b.set_battery_override(c.value > 0 ? v / 10.0 : 0.0);
                 return;
@@ -501,6 +568,7 @@ private:
         b.set_sonar(true);
         watchdog_expired_ = false;
         grip_packets_ = false;
+        sim_stat_packets_ = false;
         bumpstall_ = body::arcos::bumpstall_mode::both;
         sonar_cursor_ = 0;
     }
@@ -517,6 +585,7 @@ private:
                 list[n++] = {static_cast<std::uint8_t>(i), b.sonar_range(i)};
             }
         }
+        if (sim_stat_packets_) send_sim_stat();  // before the SIP, as AMRISim sends it
         const auto e = body::arcos::encode_sip(b.report(), b.params(), {list.data(), n}, opt_.layout, opt_.sip_limit);
         if (e.pkt.empty()) return;
         send(e.pkt);
@@ -532,6 +601,11 @@ private:
                            .u8(bot_->grasp_time())
                            .finish();
         if (p) send(*p);
+    }
+
+    void send_sim_stat() noexcept {
+        send(body::arcos::encode_sim_stat(sim_stat()));
+        ++stats_.sim_stats;
     }
 
     void send(const body::arcos::packet& p) noexcept {
@@ -552,6 +626,7 @@ private:
     robot* bot_;
     server_options opt_;
     std::array<char, max_name + 1> name_{};
+    std::array<char, max_name + 1> serial_{};
     std::int64_t cycle_ns_ = 100'000'000;
     std::int64_t watchdog_ns_ = 2'000'000'000;
 
@@ -561,6 +636,8 @@ private:
     std::int64_t last_packet_ns_ = 0;
     bool watchdog_expired_ = false;
     bool grip_packets_ = false;
+    bool sim_stat_packets_ = false;
+    std::int64_t last_step_ns_ = 0;
     body::arcos::bumpstall_mode bumpstall_ = body::arcos::bumpstall_mode::both;
     std::size_t sonar_cursor_ = 0;
     std::uint32_t events_ = 0;
