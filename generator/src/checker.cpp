@@ -189,6 +189,7 @@ private:
                 break;
             }
             case node_kind::path: out = check_path(index); break;
+            case node_kind::index: out = check_index(index); break;
             case node_kind::child_status: out = check_child_status(index); break;
             case node_kind::memory_query: out = check_query(index); break;
             case node_kind::unary: out = check_unary(index); break;
@@ -210,7 +211,9 @@ private:
         return v;
     }
 
-    std::optional<node_info> check_path(int index) {
+    /// A path; `array_base`: the path before '[' of an element, which may
+    /// (must) be an array key. Anywhere else an array key is an error.
+    std::optional<node_info> check_path(int index, bool array_base = false) {
         ast_node& n = node(index);
         const auto& segs = n.segments;
         const std::string dotted = join(segs);
@@ -236,6 +239,12 @@ private:
         }
         for (std::size_t i = 0; i != cfg_.memory.size(); ++i) {
             if (cfg_.memory[i].name == dotted) {
+                if (cfg_.memory[i].type.extent != 0 && !array_base) {
+                    error(n.begin, "'" + dotted + "' is an array key (" + type_name(cfg_, cfg_.memory[i].type) +
+                                       "); a condition reads one element of it: " + dotted + "[0] or " + dotted +
+                                       "[self.<int parameter>]");
+                    return std::nullopt;
+                }
                 c_.node_refs[static_cast<std::size_t>(index)] = static_cast<int>(i);
                 c_.node_ref_kind[static_cast<std::size_t>(index)] = 0;
                 node_info info{cfg_.memory[i].type};
@@ -273,6 +282,66 @@ private:
             hint = "; declare it in [memory], e.g. \"" + dotted + "\" = \"bool\"";
         error(n.begin, "undeclared memory key '" + dotted + "'" + hint);
         return std::nullopt;
+    }
+
+    /// key[i]: the key an array memory key, i an integer literal within its
+    /// extent, an int parameter or an int memory key.
+    std::optional<node_info> check_index(int index) {
+        ast_node& n = node(index);
+        const int ki = n.lhs, ii = n.rhs;
+        ast_node& k = node(ki);
+        const std::string dotted = join(k.segments);
+        const std::string not_array = "' is not an array memory key; only a key declared with a length, e.g. "
+                                      "\"float[16]\", takes an index";
+        if (k.segments[0] == "self") {
+            error(k.begin, "'" + dotted + not_array);
+            return std::nullopt;
+        }
+        auto key = check_path(ki, true);
+        if (!key) return std::nullopt;
+        if (c_.node_ref_kind[static_cast<std::size_t>(ki)] != 0) {
+            error(k.begin, "'" + dotted + not_array);
+            return std::nullopt;
+        }
+        const memory_key& mk = cfg_.memory[static_cast<std::size_t>(c_.node_refs[static_cast<std::size_t>(ki)])];
+        if (mk.type.extent == 0) {
+            error(k.begin, "'" + dotted + "' (" + type_name(cfg_, mk.type) + not_array);
+            return std::nullopt;
+        }
+        const std::string range = "'" + dotted + "' (" + type_name(cfg_, mk.type) + ") has elements 0 to " +
+                                  std::to_string(mk.type.extent - 1);
+        c_.node_refs[static_cast<std::size_t>(index)] = c_.node_refs[static_cast<std::size_t>(ki)];
+        c_.node_ref_kind[static_cast<std::size_t>(index)] = 0;
+        node_info info{mk.type};
+        info.type.extent = 0;
+        info.reads_memory = true;
+        ast_node& i = node(ii);
+        const bool negated_literal = i.kind == node_kind::unary && i.oper == op::negate &&
+                                     node(i.lhs).kind == node_kind::int_literal;
+        if (i.kind == node_kind::int_literal || negated_literal) {
+            const std::int64_t v = negated_literal ? -node(i.lhs).int_value : i.int_value;
+            if (v < 0 || static_cast<std::uint64_t>(v) >= mk.type.extent) {
+                error(i.begin, "index " + std::to_string(v) + " is outside the array: " + range);
+                return std::nullopt;
+            }
+            c_.node_types[static_cast<std::size_t>(ii)] = {base_type::integer};
+            return info;
+        }
+        if (i.kind != node_kind::path && i.kind != node_kind::float_literal && i.kind != node_kind::bool_literal &&
+            i.kind != node_kind::string_literal) {
+            error(i.begin, "an index is an integer, an int parameter (self.<name>) or an int memory key, not an "
+                           "expression: '" + source_of(ii) + "'");
+            return std::nullopt;
+        }
+        auto idx = check(ii);
+        if (!idx) return std::nullopt;
+        if (idx->type.base != base_type::integer || idx->is_string_literal || idx->reads_child) {
+            error(i.begin, "an index must be an int, but " + describe_operand(ii, *idx) + " is not");
+            return std::nullopt;
+        }
+        info.reads_param = idx->reads_param;
+        info.param_at = idx->param_at;
+        return info;
     }
 
     std::optional<node_info> parameter_named(int index, const std::string& name) {

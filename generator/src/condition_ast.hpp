@@ -9,8 +9,10 @@
 //   sum        := product (('+' | '-') product)*
 //   product    := unary (('*' | '/') unary)*
 //   unary      := '-' unary | primary
-//   primary    := literal | '(' condition ')' | path call?
+//   primary    := literal | '(' condition ')' | path call? | path index
 //   path       := NAME ('.' NAME)*
+//   index      := '[' condition ']'     (one; the checker allows an integer literal,
+//                                       an int parameter or an int memory key)
 //   call       := '(' condition? ')'
 //   literal    := True | False | true | false | INTEGER | FLOAT | 'text' | "text"
 #pragma once
@@ -29,6 +31,7 @@ enum class node_kind {
     path,           // a dotted name, resolved by the checker: memory key, self.param, child status
     child_status,   // path + () : grab.finished()
     memory_query,   // m.isnow(e) / m.wasever(e)
+    index,          // path[e]: an element of an array memory key (lhs the path, rhs the index)
     unary,
     binary,
 };

@@ -38,7 +38,7 @@ std::string canonical_status(const std::string& w) { return w.rfind("is_", 0) ==
 
 namespace {
 
-enum class tok { end, name, integer, floating, string, lparen, rparen, dot, oper };
+enum class tok { end, name, integer, floating, string, lparen, rparen, lbracket, rbracket, dot, oper };
 
 struct token {
     tok kind = tok::end;
@@ -114,6 +114,8 @@ private:
             case tok::string: return "string";
             case tok::lparen: return "'('";
             case tok::rparen: return "')'";
+            case tok::lbracket: return "'['";
+            case tok::rbracket: return "']'";
             case tok::dot: return "'.'";
             case tok::oper: return std::string("'") + op_symbol(t.oper) + "'";
         }
@@ -155,6 +157,12 @@ private:
             ++pos_;
         } else if (c == ')') {
             cur_.kind = tok::rparen;
+            ++pos_;
+        } else if (c == '[') {
+            cur_.kind = tok::lbracket;
+            ++pos_;
+        } else if (c == ']') {
+            cur_.kind = tok::rbracket;
             ++pos_;
         } else if (c == '.') {
             cur_.kind = tok::dot;
@@ -534,6 +542,40 @@ private:
             return add(std::move(n));
         }
         n.kind = node_kind::path;
+        if (cur_.kind == tok::lbracket) return parse_index(add(std::move(n)));
+        return add(std::move(n));
+    }
+
+    /// path '[' condition ']': one element of an array memory key.
+    int parse_index(int path) {
+        depth_guard guard(*this);
+        if (failed_) return -1;
+        const std::size_t open = cur_.begin;
+        advance();
+        if (cur_.kind == tok::rbracket) {
+            fail(cur_.begin, "'[]' needs an index inside: an integer, an int parameter (self.<name>) or an int "
+                             "memory key");
+            return -1;
+        }
+        const int inner = parse_or();
+        if (failed_) return -1;
+        if (cur_.kind != tok::rbracket) {
+            fail(cur_.kind == tok::end ? open : cur_.begin,
+                 cur_.kind == tok::end ? "'[' is never closed" : "expected ']' but found " + describe(cur_));
+            return -1;
+        }
+        ast_node n;
+        n.kind = node_kind::index;
+        n.begin = tree_.nodes[static_cast<std::size_t>(path)].begin;
+        n.end = cur_.end;
+        n.lhs = path;
+        n.rhs = inner;
+        advance();
+        if (failed_) return -1;
+        if (cur_.kind == tok::lbracket) {
+            fail(cur_.begin, "an array memory key takes one index; arrays of arrays are not supported");
+            return -1;
+        }
         return add(std::move(n));
     }
 

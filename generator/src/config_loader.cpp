@@ -39,6 +39,11 @@
 namespace borg::gen {
 
 std::string type_name(const config& cfg, const value_type& t) {
+    if (t.extent != 0) {
+        value_type element = t;
+        element.extent = 0;
+        return type_name(cfg, element) + "[" + std::to_string(t.extent) + "]";
+    }
     switch (t.base) {
         case base_type::boolean: return "bool";
         case base_type::integer: return "int";
@@ -483,10 +488,87 @@ private:
         return t;
     }
 
+    /// A type as written in the TOML string `n`: a type name, or for a memory
+    /// key (`array_allowed`) an array of one, "float[16]": bool, int, float
+    /// or enumeration elements, 1 to max_array_extent of them, one index.
+    /// Errors point at the character inside the string.
+    std::optional<value_type> parse_written_type(const toml::node& n, const std::string& text, bool array_allowed) {
+        const std::size_t open = text.find('[');
+        const std::size_t stray_close = text.find(']');
+        if (open == std::string::npos && stray_close == std::string::npos) return parse_type(text, pos_of(n));
+        const std::vector<position> at = map_string(src_, n, text);
+        const auto where = [&](std::size_t offset) { return at[std::min(offset, at.size() - 1)]; };
+        if (open == std::string::npos || stray_close < open) {
+            error(where(stray_close), "']' without '[' in type '" + text + "'");
+            return std::nullopt;
+        }
+        if (!array_allowed) {
+            error(where(open), "type '" + text + "' is an array; only memory keys can be arrays, a parameter "
+                               "holds one value");
+            return std::nullopt;
+        }
+        const auto trimmed = [&](std::size_t b, std::size_t e) {
+            while (b < e && text[b] == ' ') ++b;
+            while (e > b && text[e - 1] == ' ') --e;
+            return std::pair{b, e};
+        };
+        const auto [base_b, base_e] = trimmed(0, open);
+        if (base_b == base_e) {
+            error(where(open), "array type '" + text + "' names no element type; write e.g. \"float[16]\"");
+            return std::nullopt;
+        }
+        const std::size_t close = text.find(']', open);
+        if (close == std::string::npos) {
+            error(where(open), "'[' of array type '" + text + "' is never closed; write e.g. \"float[16]\"");
+            return std::nullopt;
+        }
+        const auto [rest_b, rest_e] = trimmed(close + 1, text.size());
+        if (rest_b != rest_e) {
+            if (text[rest_b] == '[')
+                error(where(rest_b), "arrays of arrays are not supported: an array memory key has one index, "
+                                     "e.g. \"float[16]\"");
+            else
+                error(where(rest_b), "unexpected '" + text.substr(rest_b, rest_e - rest_b) + "' after array type '" +
+                                         text.substr(0, close + 1) + "'");
+            return std::nullopt;
+        }
+        const auto [len_b, len_e] = trimmed(open + 1, close);
+        const std::string length = text.substr(len_b, len_e - len_b);
+        const std::string bounds = "from 1 to " + std::to_string(max_array_extent);
+        if (length.empty()) {
+            error(where(close), "array type '" + text + "' has no length: write the number of elements, " + bounds +
+                                    ", e.g. \"float[16]\"");
+            return std::nullopt;
+        }
+        const bool negative = length[0] == '-' && length.size() > 1;
+        const std::string digits = negative ? length.substr(1) : length;
+        if (!std::all_of(digits.begin(), digits.end(), [](char ch) { return ch >= '0' && ch <= '9'; })) {
+            error(where(len_b), "the length of array type '" + text + "' must be an integer " + bounds + ", not '" +
+                                    length + "'");
+            return std::nullopt;
+        }
+        if (negative || digits.size() > 4 || std::stoul(digits) == 0 || std::stoul(digits) > max_array_extent) {
+            error(where(len_b), "the length of array type '" + text + "' must be " + bounds + ", not " + length);
+            return std::nullopt;
+        }
+        const std::string base = text.substr(base_b, base_e - base_b);
+        auto element = parse_type(base, where(base_b));
+        if (!element) return std::nullopt;
+        if (element->base == base_type::string) {
+            error(where(base_b), "arrays of strings are not supported; an array's elements are bool, int, float "
+                                 "or an enumeration of [types]");
+            return std::nullopt;
+        }
+        element->extent = std::stoul(digits);
+        return element;
+    }
+
     /// A declaration "type" or { type = "...", ... }; returns the type and the table if any.
-    std::optional<value_type> parse_declared_type(toml::node& v, const toml::table** table_out) {
+    /// `array_allowed`: a memory key's, which may be an array ("float[16]").
+    std::optional<value_type> parse_declared_type(toml::node& v, const toml::table** table_out,
+                                                  bool array_allowed = false) {
         *table_out = nullptr;
-        if (auto* s = v.as_string()) return parse_type(s->get(), pos_of(v));
+        if (auto* s = v.as_string()) return parse_written_type(v, s->get(), array_allowed);
         if (auto* t = v.as_table()) {
             *table_out = t;
             auto* tn = t->get("type");
@@ -499,7 +581,7 @@ private:
                 error(pos_of(*tn), "'type' must be a string naming a type");
                 return std::nullopt;
             }
-            auto type = parse_type(ts->get(), pos_of(*tn));
+            auto type = parse_written_type(*tn, ts->get(), array_allowed);
             if (type && type->base == base_type::string) {
                 if (auto* c = t->get("capacity")) {
                     auto* i = c->as_integer();
@@ -612,7 +694,7 @@ private:
             }
             if (!check_key_name(name, where)) continue;
             const toml::table* decl = nullptr;
-            auto type = parse_declared_type(v, &decl);
+            auto type = parse_declared_type(v, &decl, true);
             if (!type) continue;
             memory_key key;
             key.name = name;

@@ -248,7 +248,8 @@ private:
             auto& k = cfg_.memory[i];
             out_ += "struct " + k.cpp_name + " {\n";
             out_ += "    static constexpr std::string_view name = " + cpp_string(k.name) + ";\n";
-            out_ += "    using type = " + cpp_type(k.type) + ";\n";
+            out_ += "    using type = " + cpp_type(k.type) + ";" + (k.type.extent ? "  // of each element" : "") + "\n";
+            if (k.type.extent) out_ += "    static constexpr std::size_t extent = " + std::to_string(k.type.extent) + ";\n";
             out_ += "    static constexpr double freshness = " + float_literal(k.freshness) + ";  // seconds\n";
             out_ += "    static constexpr std::size_t index = " + std::to_string(i) + ";\n};\n\n";
         }
@@ -324,6 +325,13 @@ private:
             case node_kind::child_status:
                 return "borg::child<" + cpp_string(n.segments.at(0)) + ">." + n.text + "()";
             case node_kind::memory_query: return "borg::" + n.text + "(" + expression(c, owner, n.lhs) + ")";
+            case node_kind::index: {
+                const ast_node& i = c.tree.nodes[static_cast<std::size_t>(n.rhs)];
+                std::string at;
+                if (i.kind == node_kind::int_literal) at = "borg::index<" + int_literal(i.int_value) + ">";
+                else at = expression(c, owner, n.rhs);
+                return ns_ + "::mem::" + cfg_.memory[static_cast<std::size_t>(c.node_refs[ui])].cpp_name + "[" + at + "]";
+            }
             case node_kind::unary:
                 return std::string(n.oper == op::logical_not ? "!" : "-") + "(" + expression(c, owner, n.lhs) + ")";
             case node_kind::binary: {

@@ -1,6 +1,7 @@
 // The typed model of behaviors.config that borg-gen checks and emits.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -13,11 +14,15 @@ namespace borg::gen {
 
 enum class base_type { boolean, integer, floating, string, enumeration };
 
+/// The largest number of elements an array memory key may declare.
+inline constexpr std::size_t max_array_extent = 256;
+
 /// The type of a memory key, parameter or condition value.
 struct value_type {
     base_type base = base_type::boolean;
     int enumeration = -1;        // index into config::enumerations
     std::size_t capacity = 0;    // strings: characters
+    std::size_t extent = 0;      // array memory keys ("float[16]"): the number of elements; 0 for one value
     friend bool operator==(const value_type& a, const value_type& b) {
         return a.base == b.base && a.enumeration == b.enumeration;
     }

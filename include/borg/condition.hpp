@@ -3,9 +3,13 @@
 //
 //   using namespace borg::conditions;
 //   constexpr auto c = isnow(mem::cup_holding == true) && child<"grab">.finished();
+//   constexpr auto near = isnow(mem::robot_sonar[index<2>] < 0.4);   // an array key's element
 //
 // Types are checked at compile time with the rules of borg/expr/operators.hpp;
-// a mismatch is a static_assert that says what is wrong.
+// a mismatch is a static_assert that says what is wrong. An array key is
+// read one element at a time: by a constant index<I> (one outside the array
+// is a static_assert naming the key), or by an int parameter or int memory
+// key (one outside the array reads as never written).
 #pragma once
 
 #include "borg/expr/named_condition.hpp"
@@ -35,6 +39,11 @@ using expr::wasever;
 template <class Key>
 inline constexpr expr::memory_key<Key> key{};
 
+/// A constant index into an array key, checked against its extent at
+/// compile time: `mem::robot_sonar[borg::index<2>]`.
+template <std::int64_t I>
+inline constexpr expr::index_literal<I> index{};
+
 /// The parameter `self.<Name>` held in member Member of the parameter struct:
 /// `borg::param<"location", &goto_location_params::location>`.
 template <fixed_string Name, auto Member>
@@ -48,6 +57,7 @@ inline constexpr expr::child_ref<Name> child{};
 /// Everything a condition written in C++ needs, for a using-directive.
 namespace conditions {
 using borg::child;
+using borg::index;
 using borg::isnow;
 using borg::key;
 using borg::lit;

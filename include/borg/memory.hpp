@@ -22,6 +22,17 @@
 //   memory keeps latches for the queries it watches (the executive watches
 //   every m.wasever of its behavior graph); Watched lists their types.
 // - A key never written is unknown: comparisons with it are false.
+// - An array key (`"robot.sonar" = "float[16]"`) holds Key::extent elements,
+//   each with its own value and time stamp:
+//     m.write(robot::mem::robot_sonar, 2, 0.8, now);   // element 2
+//     m.write(robot::mem::robot_sonar, ranges, now);   // elements 0.. of a std::array / std::span / C array
+//     m.value(robot::mem::robot_sonar, 2);             // std::optional<double>
+//     m.written_at(robot::mem::robot_sonar, 2);        // borg::never if element 2 was not written
+//   An index outside 0..extent-1 is refused at a write (refused_index_out_of_range,
+//   counted) and reads as never written (value nothing, written_at never); an
+//   array key named without an index (write(k, v, t) of one value, value(k))
+//   does not compile. In conditions, m.isnow(robot.sonar[i] < 0.4) asks element
+//   i's freshness; m.wasever latches re-evaluate after a write to any element.
 // Nothing here allocates; the storage is one object of known size.
 #pragma once
 
@@ -29,6 +40,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <string_view>
@@ -52,6 +64,7 @@ enum class write_status {
     refused_nan,           // a NaN into a float key
     refused_too_long,      // a text longer than the key's capacity
     refused_out_of_range,  // an integer that does not fit the key
+    refused_index_out_of_range,  // an element outside the array key (or more values than it has)
 };
 
 [[nodiscard]] constexpr std::string_view to_string(write_status s) noexcept {
@@ -60,6 +73,7 @@ enum class write_status {
         case write_status::refused_nan: return "refused: NaN";
         case write_status::refused_too_long: return "refused: text longer than the key's capacity";
         case write_status::refused_out_of_range: return "refused: integer out of range";
+        case write_status::refused_index_out_of_range: return "refused: index outside the array key";
     }
     return "?";
 }
@@ -110,6 +124,28 @@ struct key_slot {
     bool written = false;
 };
 
+/// The slot of an array key: each element's value, stamp and whether it
+/// was written.
+template <class Key>
+    requires expr::array_key<Key>
+struct key_slot<Key> {
+    static constexpr std::size_t extent = Key::extent;
+    std::array<typename Key::type, extent> value{};
+    std::array<seconds, extent> written_at = [] {
+        std::array<seconds, extent> a{};
+        for (auto& s : a) s = never;
+        return a;
+    }();
+    std::array<bool, extent> written{};
+};
+
+/// A whole array's values: a std::array, a std::span, a C array.
+template <class R>
+concept element_values = requires(const R& r) {
+    { std::size(r) } -> std::convertible_to<std::size_t>;
+    r[std::size_t{0}];
+};
+
 /// Whether every key of Keys has a positive, finite freshness (what borg-gen
 /// accepts).
 template <class Keys>
@@ -152,6 +188,8 @@ public:
         static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
         if constexpr (!detail::list_contains_v<keys, Key>) {
             return write_status::ok;  // not reached: the build fails above, with that one error
+        } else if constexpr (expr::array_key<Key>) {
+            return write_array<Key>(v, at);
         } else {
             using T = typename Key::type;
             static_assert(detail::writable_as_v<T, V>,
@@ -215,13 +253,47 @@ public:
         else return write_status::ok;  // not reached: the build fails above
     }
 
+    /// Writes `v` to element `i` of the array key `key` names, at time
+    /// `at`: write(mem::robot_sonar, 2, 0.8, now). An index outside the
+    /// array is refused (refused_index_out_of_range); the value is checked
+    /// as for a key of the element type.
+    template <class KeyArg, class I, class V>
+    constexpr write_status write(KeyArg key, I i, const V& v, seconds at) noexcept {
+        static_assert(memory_key_argument<KeyArg>,
+                      "borg memory: the first argument names no memory key; pass the key's constant "
+                      "(mem::<key>) or an object of its declaration (keys::<key>{})");
+        (void)key;
+        if constexpr (memory_key_argument<KeyArg>) {
+            using Key = key_of_argument_t<KeyArg>;
+            static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+            static_assert(expr::array_key<Key>,
+                          "borg memory: write(key, index, value, t) writes an element of an array key; this key is "
+                          "not an array: write(key, value, t)");
+            static_assert(expr::integer_value<I>, "borg memory: an array key's index is an integer");
+            if constexpr (detail::list_contains_v<keys, Key> && expr::array_key<Key> && expr::integer_value<I>) {
+                if (!in_extent<Key>(i)) return refuse(write_status::refused_index_out_of_range);
+                const write_status st = store_element<Key>(static_cast<std::size_t>(i), v, at);
+                if (st != write_status::ok) return refuse(st);
+                update_latches<Key>();
+                return write_status::ok;
+            } else {
+                return write_status::ok;  // not reached: the build fails above
+            }
+        } else {
+            return write_status::ok;  // not reached: the build fails above
+        }
+    }
+
     // ------------------------------------------------------------ reading
 
     /// The latest value of Key, or nothing if it was never written.
     template <class Key>
     [[nodiscard]] constexpr std::optional<typename Key::type> value() const noexcept {
         static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
-        if constexpr (detail::list_contains_v<keys, Key>) {
+        static_assert(!expr::array_key<Key>,
+                      "borg memory: this is an array key; name an element: value(key, index), written_at(key, index), "
+                      "write(key, index, value, t), or write(key, values, t) for all of them");
+        if constexpr (detail::list_contains_v<keys, Key> && !expr::array_key<Key>) {
             const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
             if (!slot.written) return std::nullopt;
             return slot.value;
@@ -245,7 +317,10 @@ public:
         if constexpr (memory_key_argument<KeyArg>) {
             using Key = key_of_argument_t<KeyArg>;
             static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
-            if constexpr (detail::list_contains_v<keys, Key>) {
+            static_assert(!expr::array_key<Key>,
+                      "borg memory: this is an array key; name an element: value(key, index), written_at(key, index), "
+                      "write(key, index, value, t), or write(key, values, t) for all of them");
+            if constexpr (detail::list_contains_v<keys, Key> && !expr::array_key<Key>) {
                 const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
                 if (!slot.written) return std::optional<typename Key::type>{};
                 return std::optional<typename Key::type>{slot.value};
@@ -259,7 +334,11 @@ public:
     template <class Key>
     [[nodiscard]] constexpr seconds written_at() const noexcept {
         static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
-        if constexpr (detail::list_contains_v<keys, Key>) return static_cast<const detail::key_slot<Key>&>(slots_).written_at;
+        static_assert(!expr::array_key<Key>,
+                      "borg memory: this is an array key; name an element: value(key, index), written_at(key, index), "
+                      "write(key, index, value, t), or write(key, values, t) for all of them");
+        if constexpr (detail::list_contains_v<keys, Key> && !expr::array_key<Key>)
+            return static_cast<const detail::key_slot<Key>&>(slots_).written_at;
         else return never;  // not reached: the build fails above, with that one error
     }
     template <fixed_string Name>
@@ -275,6 +354,56 @@ public:
         (void)key;
         if constexpr (memory_key_argument<KeyArg>) return written_at<key_of_argument_t<KeyArg>>();
         else return never;  // not reached: the build fails above
+    }
+
+    /// Element `i` of the array key `key` names: value(mem::robot_sonar, 2);
+    /// nothing if it was never written or i is outside the array.
+    template <class KeyArg, class I>
+    [[nodiscard]] constexpr auto value(KeyArg key, I i) const noexcept {
+        static_assert(memory_key_argument<KeyArg>,
+                      "borg memory: the first argument names no memory key; pass the key's constant "
+                      "(mem::<key>) or an object of its declaration (keys::<key>{})");
+        (void)key;
+        if constexpr (memory_key_argument<KeyArg>) {
+            using Key = key_of_argument_t<KeyArg>;
+            static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+            static_assert(expr::array_key<Key>, "borg memory: value(key, index) reads an element of an array key; "
+                                                "this key is not an array: value(key)");
+            static_assert(expr::integer_value<I>, "borg memory: an array key's index is an integer");
+            if constexpr (detail::list_contains_v<keys, Key> && expr::array_key<Key> && expr::integer_value<I>) {
+                const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
+                if (!in_extent<Key>(i) || !slot.written[static_cast<std::size_t>(i)])
+                    return std::optional<typename Key::type>{};
+                return std::optional<typename Key::type>{slot.value[static_cast<std::size_t>(i)]};
+            } else {
+                return std::optional<typename Key::type>{};  // not reached: the build fails above
+            }
+        }
+    }
+
+    /// When element `i` of the array key `key` names was last written
+    /// (borg::never if it was not, or i is outside the array).
+    template <class KeyArg, class I>
+    [[nodiscard]] constexpr seconds written_at(KeyArg key, I i) const noexcept {
+        static_assert(memory_key_argument<KeyArg>,
+                      "borg memory: the first argument names no memory key; pass the key's constant "
+                      "(mem::<key>) or an object of its declaration (keys::<key>{})");
+        (void)key;
+        if constexpr (memory_key_argument<KeyArg>) {
+            using Key = key_of_argument_t<KeyArg>;
+            static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+            static_assert(expr::array_key<Key>, "borg memory: written_at(key, index) reads an element of an array "
+                                                "key; this key is not an array: written_at(key)");
+            static_assert(expr::integer_value<I>, "borg memory: an array key's index is an integer");
+            if constexpr (detail::list_contains_v<keys, Key> && expr::array_key<Key> && expr::integer_value<I>) {
+                if (!in_extent<Key>(i)) return never;
+                return static_cast<const detail::key_slot<Key>&>(slots_).written_at[static_cast<std::size_t>(i)];
+            } else {
+                return never;  // not reached: the build fails above
+            }
+        } else {
+            return never;  // not reached: the build fails above
+        }
     }
 
     /// True when `condition` holds on this memory. It may read memory keys
@@ -360,6 +489,23 @@ public:
         return now_ - static_cast<const detail::key_slot<Key>&>(slots_).written_at <= Key::freshness;
     }
 
+    /// Element i (< Key::extent: the condition checked it) of the array key Key.
+    template <class Key>
+    [[nodiscard]] BORG_INLINE constexpr expr::maybe<expr::condition_value_t<typename Key::type>> read_element(
+        std::size_t i) const noexcept {
+        using V = expr::condition_value_t<typename Key::type>;
+        const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
+        if (!slot.written[i]) return {};
+        return expr::known(static_cast<V>(slot.value[i]));
+    }
+
+    /// Whether element i (< Key::extent) of the array key Key was written
+    /// within Key::freshness.
+    template <class Key>
+    [[nodiscard]] BORG_INLINE constexpr bool fresh_element(std::size_t i) const noexcept {
+        return now_ - static_cast<const detail::key_slot<Key>&>(slots_).written_at[i] <= Key::freshness;
+    }
+
     template <class Q>
     [[nodiscard]] constexpr bool wasever(const Q& query) const noexcept {
         if constexpr (detail::list_contains_v<distinct_watched, Q>) {
@@ -399,6 +545,63 @@ private:
                     ...);
             },
             latches_);
+    }
+
+    template <class Key, class I>
+    static constexpr bool in_extent(I i) noexcept {
+        if constexpr (std::is_signed_v<I>) {
+            if (i < 0) return false;
+        }
+        return static_cast<std::uint64_t>(i) < Key::extent;
+    }
+
+    /// Stores v into element i (< extent) of the array key Key: the checks
+    /// of a write to a key of the element type. Counts nothing.
+    template <class Key, class V>
+    constexpr write_status store_element(std::size_t i, const V& v, seconds at) noexcept {
+        using T = typename Key::type;
+        static_assert(detail::writable_as_v<T, V>,
+                      "borg memory: the value written has the wrong type for this array key's elements (bool "
+                      "keys take bool, int keys integers, float keys numbers, enumeration keys that enumeration)");
+        auto& slot = static_cast<detail::key_slot<Key>&>(slots_);
+        if constexpr (std::is_same_v<T, double>) {
+            if (std::isnan(static_cast<double>(v))) return write_status::refused_nan;
+            slot.value[i] = static_cast<double>(v);
+        } else if constexpr (std::is_same_v<T, std::int64_t>) {
+            using U = std::remove_cvref_t<V>;
+            if constexpr (std::is_unsigned_v<U> && sizeof(U) >= sizeof(std::int64_t)) {
+                if (v > static_cast<U>(INT64_MAX)) return write_status::refused_out_of_range;
+            }
+            slot.value[i] = static_cast<std::int64_t>(v);
+        } else {
+            slot.value[i] = v;
+        }
+        slot.written_at[i] = at;
+        slot.written[i] = true;
+        return write_status::ok;
+    }
+
+    /// All elements at once, from values[0..]: more values than elements
+    /// are refused (the first extent are written), a refused element keeps
+    /// its old value; the last refusal is returned. One write for the latches.
+    template <class Key, class R>
+    constexpr write_status write_array(const R& values, seconds at) noexcept {
+        static_assert(detail::element_values<R>,
+                      "borg memory: this is an array key; write one element, write(key, index, value, t), or all "
+                      "of them from a std::array, std::span or C array, write(key, values, t)");
+        if constexpr (detail::element_values<R>) {
+            const std::size_t n = std::size(values);
+            write_status result = write_status::ok;
+            for (std::size_t i = 0; i != n && i != Key::extent; ++i) {
+                const write_status st = store_element<Key>(i, values[i], at);
+                if (st != write_status::ok) result = refuse(st);
+            }
+            if (n > Key::extent) result = refuse(write_status::refused_index_out_of_range);
+            update_latches<Key>();
+            return result;
+        } else {
+            return write_status::ok;  // not reached: the build fails above
+        }
     }
 
     constexpr write_status refuse(write_status why) noexcept {

@@ -9,6 +9,17 @@
 //       static constexpr std::size_t index = 0;  // position in the schema
 //   };
 //
+// An array key (`"robot.sonar" = "float[16]"`) declares its element type
+// and the number of elements:
+//
+//   struct robot_sonar {
+//       static constexpr std::string_view name = "robot.sonar";
+//       using type = double;                     // each element's
+//       static constexpr std::size_t extent = 16;
+//       static constexpr double freshness = 0.5; // per element
+//       static constexpr std::size_t index = 3;
+//   };
+//
 // and a schema `struct memory_schema { using keys = borg::type_list<...>; };`.
 #pragma once
 
@@ -17,6 +28,7 @@
 #include <string_view>
 #include <type_traits>
 
+#include "borg/expr/node.hpp"
 #include "borg/expr/value.hpp"
 #include "borg/fixed_string.hpp"
 #include "borg/type_list.hpp"
@@ -31,6 +43,15 @@ concept memory_key_declaration = requires {
     { K::freshness } -> std::convertible_to<double>;
     { K::index } -> std::convertible_to<std::size_t>;
 } && expr::condition_value_type<typename K::type>;
+
+using expr::array_key;
+
+/// The number of elements of Key: its extent for an array key, 0 for any other.
+template <class Key>
+inline constexpr std::size_t key_extent_v = [] {
+    if constexpr (array_key<Key>) return static_cast<std::size_t>(Key::extent);
+    else return std::size_t{0};
+}();
 
 /// A memory schema: `Schema::keys` is a type_list of key declarations.
 template <class S>

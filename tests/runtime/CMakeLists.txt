@@ -15,3 +15,8 @@ borg_add_doctest(test_runtime
   LABELS runtime)
 borg_generate(TARGET test_runtime CONFIG behaviors.config NAMESPACE rt)
 target_include_directories(test_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+
+# Array memory keys (arrays.config, namespace ak): the memory, the condition
+# DSL and the executive.
+borg_add_doctest(test_array_keys SOURCES test_array_keys.cpp LABELS runtime)
+borg_generate(TARGET test_array_keys CONFIG arrays.config NAMESPACE ak HEADER arrays.hpp)

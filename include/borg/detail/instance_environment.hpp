@@ -36,6 +36,14 @@ struct memory_environment {
     [[nodiscard]] BORG_INLINE constexpr bool fresh() const noexcept {
         return memory.template fresh<Key>();
     }
+    template <class Key>
+    [[nodiscard]] BORG_INLINE constexpr auto read_element(std::size_t i) const noexcept {
+        return memory.template read_element<Key>(i);
+    }
+    template <class Key>
+    [[nodiscard]] BORG_INLINE constexpr bool fresh_element(std::size_t i) const noexcept {
+        return memory.template fresh_element<Key>(i);
+    }
     template <class Q>
     [[nodiscard]] BORG_INLINE constexpr bool wasever(const Q& q) const noexcept {
         return memory.wasever(q);

@@ -6,11 +6,14 @@
 //   keys_read                  borg::type_list of the memory keys it reads
 //   reads_child_status         true if a child's status appears in it
 //   has_memory_query           true if m.isnow / m.wasever appears in it
+//   elements_read              (optional) borg::type_list of the array elements it reads
+//                              (expr::memory_element types, see terminals.hpp)
 //   eval(env)                  borg::expr::maybe<value_type> (or known_value<value_type>,
 //                              a value that cannot be unknown; see value.hpp)
 #pragma once
 
 #include <concepts>
+#include <cstddef>
 #include <type_traits>
 
 #include "borg/attributes.hpp"
@@ -33,6 +36,30 @@ concept condition_node = requires {
 /// The memory keys a condition reads, each once.
 template <condition_node E>
 using keys_read_t = typename borg::detail::unqualified_t<E>::keys_read;
+
+/// A memory key declaration of an array key (`"robot.sonar" = "float[16]"`):
+/// `type` is the element type and `extent` the number of elements.
+template <class Key>
+concept array_key = requires {
+    { Key::extent } -> std::convertible_to<std::size_t>;
+} && (Key::extent > 0);
+
+namespace detail {
+template <class E>
+struct elements_read_of {
+    using type = type_list<>;
+};
+template <class E>
+    requires requires { typename E::elements_read; }
+struct elements_read_of<E> {
+    using type = typename E::elements_read;
+};
+}  // namespace detail
+
+/// The array elements a condition reads (memory_element types), each once;
+/// empty for a node that does not say.
+template <class E>
+using elements_read_t = typename detail::elements_read_of<borg::detail::unqualified_t<E>>::type;
 
 /// True when a condition reads at least one memory key.
 template <condition_node E>

@@ -11,8 +11,9 @@
 //   and or not     bool
 // An integer and a float compare by value, exactly (the integer is not
 // rounded to double first). Unknown values (a memory key never written,
-// integer overflow, division by zero) make a comparison false and count as
-// false in `and or not`.
+// integer overflow, division by zero, an array element outside its array)
+// make a comparison false and count as false in `and or not`. A whole array
+// key (mem::robot_sonar without an index) is refused beside any operator.
 #pragma once
 
 #include <compare>
@@ -182,6 +183,7 @@ struct binary {
     using value_type =
         std::conditional_t<is_arithmetic_v<Op>, arithmetic_result_t<lhs_value, rhs_value>, bool>;
     using keys_read = borg::detail::list_union_t<keys_read_t<L>, keys_read_t<R>>;
+    using elements_read = borg::detail::list_union_t<elements_read_t<L>, elements_read_t<R>>;
     static constexpr bool reads_child_status = reads_child_status_v<L> || reads_child_status_v<R>;
     static constexpr bool has_memory_query = has_memory_query_v<L> || has_memory_query_v<R>;
 
@@ -239,6 +241,7 @@ struct unary {
     static constexpr bool is_condition_node = true;
     using value_type = std::conditional_t<std::is_same_v<Op, op_not>, bool, value_type_of_t<E>>;
     using keys_read = keys_read_t<E>;
+    using elements_read = elements_read_t<E>;
     static constexpr bool reads_child_status = reads_child_status_v<E>;
     static constexpr bool has_memory_query = has_memory_query_v<E>;
 
@@ -276,8 +279,18 @@ concept literal_operand = !condition_node<T> && condition_value_type<std::remove
                            std::is_array_v<std::remove_cvref_t<T>> ||
                            std::is_same_v<std::decay_t<T>, const char*>);
 
+/// The constant of an array key (mem::robot_sonar), which is no value: it
+/// stands beside an operator only to be refused with a message.
 template <class T>
-concept operand = condition_node<T> || literal_operand<T>;
+inline constexpr bool is_array_key_constant_v = false;
+template <array_key K>
+inline constexpr bool is_array_key_constant_v<memory_key<K>> = true;
+
+template <class T>
+concept array_key_constant = is_array_key_constant_v<std::remove_cvref_t<T>>;
+
+template <class T>
+concept operand = condition_node<T> || literal_operand<T> || array_key_constant<T>;
 
 /// A literal condition: `borg::lit(5)`, `borg::lit(location::kitchen)`.
 template <class T>
@@ -298,42 +311,65 @@ template <class T>
 using node_t = decltype(as_node(std::declval<const T&>()));
 
 template <class L, class R>
-concept operand_pair = operand<L> && operand<R> && (condition_node<L> || condition_node<R>);
+concept operand_pair = operand<L> && operand<R> && (condition_node<L> || condition_node<R> ||
+                                                    array_key_constant<L> || array_key_constant<R>);
+
+/// False, with the message, when an operand is a whole array key.
+template <class L, class R>
+constexpr bool no_array_key_operand() noexcept {
+    constexpr bool whole_array = array_key_constant<L> || array_key_constant<R>;
+    static_assert(!whole_array,
+                  "borg condition: an array memory key is not a value; compare one element of it, "
+                  "mem::<key>[borg::index<I>] or mem::<key>[<int parameter or key>]");
+    return !whole_array;
+}
 
 template <class Op, class L, class R>
 constexpr auto make_comparison(const L& l, const R& r) noexcept {
-    using LN = node_t<L>;
-    using RN = node_t<R>;
-    using LV = value_type_of_t<LN>;
-    using RV = value_type_of_t<RN>;
-    if constexpr (is_ordering_v<Op>) {
-        static_assert(number_type<LV> && number_type<RV>,
-                      "borg condition: '<', '<=', '>' and '>=' compare numbers only (int or float)");
+    if constexpr (!no_array_key_operand<L, R>()) {
+        return literal<bool>{false};  // not reached: the build fails above, with that one error
     } else {
-        static_assert(equality_comparable_v<LV, RV>,
-                      "borg condition: '==' and '!=' compare a number with a number, or two values "
-                      "of one type (bool with bool, string with string, one enumeration with itself)");
+        using LN = node_t<L>;
+        using RN = node_t<R>;
+        using LV = value_type_of_t<LN>;
+        using RV = value_type_of_t<RN>;
+        if constexpr (is_ordering_v<Op>) {
+            static_assert(number_type<LV> && number_type<RV>,
+                          "borg condition: '<', '<=', '>' and '>=' compare numbers only (int or float)");
+        } else {
+            static_assert(equality_comparable_v<LV, RV>,
+                          "borg condition: '==' and '!=' compare a number with a number, or two values "
+                          "of one type (bool with bool, string with string, one enumeration with itself)");
+        }
+        return binary<Op, LN, RN>{as_node(l), as_node(r)};
     }
-    return binary<Op, LN, RN>{as_node(l), as_node(r)};
 }
 
 template <class Op, class L, class R>
 constexpr auto make_arithmetic(const L& l, const R& r) noexcept {
-    using LN = node_t<L>;
-    using RN = node_t<R>;
-    static_assert(number_type<value_type_of_t<LN>> && number_type<value_type_of_t<RN>>,
-                  "borg condition: '+', '-', '*' and '/' need numbers (int or float) on both sides");
-    return binary<Op, LN, RN>{as_node(l), as_node(r)};
+    if constexpr (!no_array_key_operand<L, R>()) {
+        return literal<bool>{false};  // not reached: the build fails above, with that one error
+    } else {
+        using LN = node_t<L>;
+        using RN = node_t<R>;
+        static_assert(number_type<value_type_of_t<LN>> && number_type<value_type_of_t<RN>>,
+                      "borg condition: '+', '-', '*' and '/' need numbers (int or float) on both sides");
+        return binary<Op, LN, RN>{as_node(l), as_node(r)};
+    }
 }
 
 template <class Op, class L, class R>
 constexpr auto make_logical(const L& l, const R& r) noexcept {
-    using LN = node_t<L>;
-    using RN = node_t<R>;
-    static_assert(std::is_same_v<value_type_of_t<LN>, bool> && std::is_same_v<value_type_of_t<RN>, bool>,
-                  "borg condition: 'and' / 'or' (&&, ||) need bool on both sides; compare a number "
-                  "or string first, e.g. (x > 0)");
-    return binary<Op, LN, RN>{as_node(l), as_node(r)};
+    if constexpr (!no_array_key_operand<L, R>()) {
+        return literal<bool>{false};  // not reached: the build fails above, with that one error
+    } else {
+        using LN = node_t<L>;
+        using RN = node_t<R>;
+        static_assert(std::is_same_v<value_type_of_t<LN>, bool> && std::is_same_v<value_type_of_t<RN>, bool>,
+                      "borg condition: 'and' / 'or' (&&, ||) need bool on both sides; compare a number "
+                      "or string first, e.g. (x > 0)");
+        return binary<Op, LN, RN>{as_node(l), as_node(r)};
+    }
 }
 
 template <class L, class R>

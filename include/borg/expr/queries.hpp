@@ -1,14 +1,18 @@
 // borg/expr/queries.hpp - the memory queries m.isnow(e) and m.wasever(e).
 //
 // m.isnow(e):   e holds on the latest values and every memory key in e was
-//               written within its freshness window.
+//               written within its freshness window; for an array key, every
+//               element e reads (robot.sonar[2]: element 2 alone), so an
+//               index outside the array makes m.isnow false.
 // m.wasever(e): e held right after some write since the memory started. The
 //               memory keeps one latch per wasever query, updated on each
 //               write to a key the query reads, so a fact that was true
 //               only between two ticks still counts.
 #pragma once
 
+#include <cstddef>
 #include <string_view>
+#include <type_traits>
 
 #include "borg/attributes.hpp"
 #include "borg/detail/type_list_operations.hpp"
@@ -31,14 +35,42 @@ constexpr void check_memory_query() noexcept {
 }
 
 namespace detail {
+/// Whether Key is fresh; an array key's freshness is its elements' (all_elements_fresh).
+template <class Key, class Env>
+BORG_INLINE constexpr bool key_fresh(const Env& env) noexcept {
+    if constexpr (array_key<Key>) return true;
+    else return env.template fresh<Key>();
+}
+
 template <class Keys>
 struct all_fresh;
 template <class... Keys>
 struct all_fresh<type_list<Keys...>> {
     template <class Env>
     BORG_INLINE static constexpr bool in(const Env& env) noexcept {
-        return (env.template fresh<Keys>() && ...);
+        return (key_fresh<Keys>(env) && ...);
     }
+};
+
+/// Whether every array element of Elements (memory_element types) is fresh.
+template <class Elements>
+struct all_elements_fresh;
+template <class... Elements>
+struct all_elements_fresh<type_list<Elements...>> {
+    template <class Env>
+    BORG_INLINE static constexpr bool in(const Env& env) noexcept {
+        return (Elements::fresh(env) && ...);
+    }
+};
+
+/// The first key of Keys that is not an array key, or void.
+template <class Keys>
+struct first_scalar_key {
+    using type = void;
+};
+template <class K, class... Rest>
+struct first_scalar_key<type_list<K, Rest...>> {
+    using type = std::conditional_t<array_key<K>, typename first_scalar_key<type_list<Rest...>>::type, K>;
 };
 
 /// What e in m.isnow(e) is evaluated on once every key e reads is fresh: a
@@ -52,15 +84,27 @@ struct fresh_keys_view {
     BORG_INLINE constexpr auto read() const noexcept {
         return env.template read_fresh<Key>();
     }
+    template <class Key>
+    BORG_INLINE constexpr auto read_element(std::size_t i) const noexcept {
+        return env.template read_element<Key>(i);
+    }
     BORG_INLINE constexpr decltype(auto) params() const noexcept { return env.params(); }
 };
 
 template <class E, class Env>
 BORG_INLINE constexpr bool holds_on_fresh_keys(const E& e, const Env& env) noexcept {
-    if constexpr (requires { env.template read_fresh<borg::detail::type_at_t<keys_read_t<E>, 0>>(); })
-        return truth(e, fresh_keys_view<Env>{env});
-    else
-        return truth(e, env);
+    using K = typename first_scalar_key<keys_read_t<E>>::type;
+    if constexpr (!std::is_void_v<K>) {
+        if constexpr (requires { env.template read_fresh<K>(); }) return truth(e, fresh_keys_view<Env>{env});
+        else return truth(e, env);
+    } else {
+        // Elements of array keys alone: the view passes their reads through.
+        using A = borg::detail::type_at_t<keys_read_t<E>, 0>;
+        if constexpr (requires { env.template read_element<A>(std::size_t{}); })
+            return truth(e, fresh_keys_view<Env>{env});
+        else
+            return truth(e, env);
+    }
 }
 }  // namespace detail
 
@@ -78,6 +122,9 @@ struct isnow_query {
     template <class Env>
     BORG_INLINE constexpr bool truth(const Env& env) const noexcept {
         if (!detail::all_fresh<keys_read>::in(env)) [[unlikely]] return false;
+        if constexpr (elements_read_t<E>::size != 0) {
+            if (!detail::all_elements_fresh<elements_read_t<E>>::in(env)) return false;
+        }
         return detail::holds_on_fresh_keys(inner, env);
     }
     template <class Env>

@@ -1,4 +1,5 @@
-// borg/expr/reads_parameter.hpp - whether a condition reads a parameter (self.p).
+// borg/expr/reads_parameter.hpp - whether a condition reads a parameter (self.p),
+// an array element indexed by one included.
 #pragma once
 
 #include <type_traits>
@@ -12,6 +13,8 @@ template <class E>
 struct reads_parameter : std::false_type {};
 template <fixed_string N, auto M>
 struct reads_parameter<parameter<N, M>> : std::true_type {};
+template <class Key, class Index>
+struct reads_parameter<memory_element<Key, Index>> : reads_parameter<Index> {};
 template <class Op, class L, class R>
 struct reads_parameter<binary<Op, L, R>> : std::bool_constant<reads_parameter<L>::value || reads_parameter<R>::value> {};
 template <class Op, class E>

@@ -1,11 +1,24 @@
 // borg/expr/terminals.hpp - the leaves of a condition: literals, memory
-// keys, parameters of the behavior (`self.p`), child statuses.
+// keys, elements of array keys, parameters of the behavior (`self.p`),
+// child statuses.
+//
+// An array key (`"robot.sonar" = "float[16]"`) is no value by itself: a
+// condition reads one element of it, `mem::robot_sonar[borg::index<2>]` (a
+// constant index, checked against the extent at compile time) or
+// `mem::robot_sonar[self.side]` (an int parameter or an int memory key,
+// checked when the condition is evaluated: an index outside 0..extent-1
+// reads as an element never written, so comparisons with it are false and
+// m.isnow / m.wasever of them do not hold). Each element has its own time
+// stamp: inside m.isnow, the element read must be fresh, not the array.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <string_view>
 #include <type_traits>
 
 #include "borg/attributes.hpp"
+#include "borg/detail/type_list_operations.hpp"
 #include "borg/expr/node.hpp"
 #include "borg/fixed_string.hpp"
 
@@ -47,6 +60,123 @@ struct memory_key {
     }
 };
 
+/// A constant index into an array key: `borg::index<2>`.
+template <std::int64_t I>
+struct index_literal {
+    static constexpr bool is_condition_node = true;
+    static constexpr std::int64_t value = I;
+    using value_type = std::int64_t;
+    using keys_read = type_list<>;
+    static constexpr bool reads_child_status = false;
+    static constexpr bool has_memory_query = false;
+
+    template <class Env>
+    BORG_INLINE constexpr known_value<std::int64_t> eval(const Env&) const noexcept {
+        return {I};
+    }
+};
+
+/// A build error naming the key and the index when I is outside Key's
+/// elements: `array_index_in_range<robot::keys::robot_sonar, 16>`.
+template <class Key, std::int64_t I>
+struct array_index_in_range {
+    static constexpr bool value = I >= 0 && static_cast<std::uint64_t>(I) < Key::extent;
+    static_assert(value,
+                  "borg condition: the constant index is outside the array key (0 to extent - 1; the key and "
+                  "the index are the template arguments of this array_index_in_range)");
+};
+
+/// Element Index of the array key Key: `mem::robot_sonar[borg::index<2>]`,
+/// `mem::robot_sonar[self.side]`. Index is a node without state (a
+/// borg::index<I>, a parameter, an int memory key), so the element is known
+/// by its type: m.isnow checks the freshness of each element type it reads.
+template <class Key, class Index>
+struct memory_element {
+    static constexpr bool is_condition_node = true;
+    using key = Key;
+    using index_type = Index;
+    using value_type = condition_value_t<typename Key::type>;
+    using keys_read = borg::detail::list_union_t<type_list<Key>, keys_read_t<Index>>;
+    using elements_read = type_list<memory_element>;
+    static constexpr bool reads_child_status = false;
+    static constexpr bool has_memory_query = false;
+
+    /// The element's position, false when the index is unknown or outside
+    /// 0..extent-1.
+    template <class Env>
+    BORG_INLINE static constexpr bool position(const Env& env, std::size_t& at) noexcept {
+        const auto i = Index{}.eval(env);
+        if (!i.known || i.value < 0 || static_cast<std::uint64_t>(i.value) >= Key::extent) return false;
+        at = static_cast<std::size_t>(i.value);
+        return true;
+    }
+
+    template <class Env>
+    BORG_INLINE constexpr maybe<value_type> eval(const Env& env) const noexcept {
+        std::size_t at = 0;
+        if (!position(env, at)) return {};
+        return env.template read_element<Key>(at);
+    }
+
+    /// Whether the element read was written within Key's freshness (what
+    /// m.isnow asks of it); false for an index outside the array.
+    template <class Env>
+    BORG_INLINE static constexpr bool fresh(const Env& env) noexcept {
+        std::size_t at = 0;
+        return position(env, at) && env.template fresh_element<Key>(at);
+    }
+};
+
+/// What may stand as an array key's index: borg::index<I>, a parameter,
+/// a memory key (their value types are checked where they are used).
+template <class T>
+struct is_index_node : std::false_type {};
+template <std::int64_t I>
+struct is_index_node<index_literal<I>> : std::true_type {};
+template <class K>
+struct is_index_node<memory_key<K>> : std::bool_constant<!array_key<K>> {};
+
+/// A plain C++ integer as an index cannot be checked when the condition is
+/// built; this names the two spellings that can.
+template <class T>
+inline constexpr bool plain_integer_index_v = false;
+
+/// The constant of an array key, `mem::robot_sonar`: not a value itself,
+/// only its elements are (operator[]).
+template <array_key Key>
+struct memory_key<Key> {
+    using key = Key;
+    static constexpr std::size_t extent = Key::extent;
+
+    /// A constant index, checked against the extent: mem::robot_sonar[borg::index<2>].
+    template <std::int64_t I>
+    constexpr auto operator[](index_literal<I>) const noexcept {
+        static_assert(array_index_in_range<Key, I>::value);
+        return memory_element<Key, index_literal<I>>{};
+    }
+    /// An index computed when the condition is evaluated: an int parameter
+    /// (self.side) or an int memory key.
+    template <condition_node Index>
+    constexpr auto operator[](const Index&) const noexcept {
+        static_assert(std::is_same_v<value_type_of_t<Index>, std::int64_t>,
+                      "borg condition: an array key's index must be an int (a parameter or memory key of type "
+                      "int, or borg::index<I>)");
+        static_assert(is_index_node<Index>::value,
+                      "borg condition: an array key's index is borg::index<I>, an int parameter or an int memory "
+                      "key, not an expression");
+        return memory_element<Key, Index>{};
+    }
+    /// A plain integer: refused, because its range could not be checked at compile time.
+    template <class T>
+        requires(integer_value<T> || boolean_value<T>)
+    constexpr auto operator[](const T&) const noexcept {
+        static_assert(plain_integer_index_v<T>,
+                      "borg condition: index an array key by a constant borg::index<I> (checked at compile "
+                      "time), an int parameter or an int memory key, not by a plain C++ integer");
+        return memory_element<Key, index_literal<0>>{};
+    }
+};
+
 /// A parameter of the behavior the condition belongs to (`self.location`):
 /// Member is a pointer to a member of the behavior's parameter struct.
 template <fixed_string Name, auto Member>
@@ -76,6 +206,9 @@ struct parameter<Name, Member> {
         else return {};
     }
 };
+
+template <fixed_string Name, auto Member>
+struct is_index_node<parameter<Name, Member>> : std::true_type {};
 
 /// Which status of a child a condition asks about.
 enum class child_query { finished, failed, running };

@@ -41,6 +41,8 @@ template <class F, class T>
 constexpr void visit_wasever(const literal<T>&, F&) noexcept {}
 template <class F, class K>
 constexpr void visit_wasever(const memory_key<K>&, F&) noexcept {}
+template <class F, class K, class I>
+constexpr void visit_wasever(const memory_element<K, I>&, F&) noexcept {}
 template <class F, fixed_string N, auto M>
 constexpr void visit_wasever(const parameter<N, M>&, F&) noexcept {}
 template <class F, fixed_string N, child_query Q>
