@@ -11,11 +11,15 @@
 //   auto& pioneer = ctx.body().pioneer(0);
 //   pioneer.act(MOVEFORWARD, 0.3);         // the architecture's pioneer.do(MOVEFORWARD, speed)
 //   pioneer.set_velocity(0.2, 0.1);        // m/s, rad/s
+//   pioneer.act(MOVE, 0.5);                // in on_start: drive 0.5 m once, then stop
 //
 // `do` is a C++ keyword: the architecture's `pioneer.do(action, value)` is
 // `pioneer.act(action, value)` here (MOVEFORWARD, MOVEBACKWARD, TURNLEFT,
-// TURNRIGHT, STOP, E_STOP, HEADING, OPEN, CLOSE, LIFT_UP, LIFT_DOWN, ...;
-// see pioneer_commands.hpp). Every request of every behavior during a cycle
+// TURNRIGHT, STOP, E_STOP, HEADING, MOVE, DHEAD, SETV, SETA, SETRV, SETRA,
+// OPEN, CLOSE, LIFT_UP, LIFT_DOWN, LIFT_CARRY, GRIP_PRESSURE, ...; see
+// pioneer_commands.hpp, which says which requests are set points re-sent
+// by the keep-alive, which are one-shot (MOVE, DHEAD: ask once), and why
+// one is refused: last_refusal()). Every request of every behavior during a cycle
 // is merged, the latest per channel winning, and goes out once per robot
 // cycle (100 ms) from update(), with the keep-alive the robot's watchdog
 // needs. E_STOP alone goes out at once. update() does all the I/O and never
@@ -65,6 +69,21 @@ public:
     void set_heading(double th) noexcept { commands_.set_heading(th); }
     /// Wheel speeds, m/s.
     void set_wheels(double left, double right) noexcept { commands_.set_wheels(left, right); }
+    /// One-shot (MOVE, DHEAD; ask once, not in every update): drive `d` m, turn by `dth` rad (at most pi).
+    bool move_by(double d) noexcept { return commands_.move_by(d); }
+    bool turn_by(double dth) noexcept { return commands_.turn_by(dth); }
+    /// Limits, sent when they change: SETV m/s, SETA m/s^2 (accel, decel), SETRV rad/s, SETRA rad/s^2.
+    bool set_max_velocity(double v) noexcept { return commands_.set_max_velocity(v); }
+    bool set_acceleration(double a) noexcept { return commands_.set_acceleration(a); }
+    bool set_deceleration(double a) noexcept { return commands_.set_deceleration(a); }
+    bool set_max_rot_velocity(double w) noexcept { return commands_.set_max_rot_velocity(w); }
+    bool set_rot_acceleration(double a) noexcept { return commands_.set_rot_acceleration(a); }
+    bool set_rot_deceleration(double a) noexcept { return commands_.set_rot_deceleration(a); }
+    /// The squeeze time after contact, s (GRIPPER 16); run the lift `t` s, + up, - down, once (GRIPPER 17).
+    bool set_grip_pressure(seconds t) noexcept { return commands_.set_grip_pressure(t); }
+    bool lift_carry(seconds t) noexcept { return commands_.lift_carry(t); }
+    /// Why the last request was refused (the action and the reason).
+    [[nodiscard]] const request_refusal& last_refusal() const noexcept { return commands_.last_refusal(); }
     void gripper(gripper_request g) noexcept { commands_.gripper(g); }
     void enable_motors(bool on) noexcept { commands_.enable_motors(on); }
     /// Translation and rotation 0, and STOP, with the next cycle.
