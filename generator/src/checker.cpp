@@ -291,21 +291,21 @@ private:
         const int ki = n.lhs, ii = n.rhs;
         ast_node& k = node(ki);
         const std::string dotted = join(k.segments);
-        const std::string not_array = "' is not an array memory key; only a key declared with a length, e.g. "
+        const std::string not_array = " is not an array memory key; only a key declared with a length, e.g. "
                                       "\"float[16]\", takes an index";
         if (k.segments[0] == "self") {
-            error(k.begin, "'" + dotted + not_array);
+            error(k.begin, "'" + dotted + "'" + not_array);
             return std::nullopt;
         }
         auto key = check_path(ki, true);
         if (!key) return std::nullopt;
         if (c_.node_ref_kind[static_cast<std::size_t>(ki)] != 0) {
-            error(k.begin, "'" + dotted + not_array);
+            error(k.begin, "'" + dotted + "'" + not_array);
             return std::nullopt;
         }
         const memory_key& mk = cfg_.memory[static_cast<std::size_t>(c_.node_refs[static_cast<std::size_t>(ki)])];
         if (mk.type.extent == 0) {
-            error(k.begin, "'" + dotted + "' (" + type_name(cfg_, mk.type) + not_array);
+            error(k.begin, "'" + dotted + "' (" + type_name(cfg_, mk.type) + ")" + not_array);
             return std::nullopt;
         }
         const std::string range = "'" + dotted + "' (" + type_name(cfg_, mk.type) + ") has elements 0 to " +

@@ -2173,3 +2173,134 @@ TEST_SUITE("error limit") {
         }
     }
 }
+
+// ============================================================ array memory keys
+
+namespace {
+
+/// `condition` as the postcondition (line 8, its first character in column
+/// 18) of a behavior with an int and a float parameter, over an array key.
+std::string array_postcondition(std::string_view condition) {
+    return config_text(R"~(
+[memory]
+"robot.sonar" = "float[16]"
+which = "int"
+held = "bool"
+
+[b]
+params = { side = "int", speed = "float" }
+postcondition = ")~") + std::string(condition) + "\"\n";
+}
+
+/// A memory key `x` of type `type` (line 2, the type's first character in column 6).
+std::string array_type(std::string_view type) {
+    return config_text(R"~(
+[memory]
+x = ")~") + std::string(type) + "\"\n\n[b]\npostcondition = \"True\"\n";
+}
+
+}  // namespace
+
+TEST_SUITE("array memory keys") {
+    TEST_CASE("a length that is not 1 to 256 is refused at the length") {
+        expect_errors_in(array_type("float[0]"), {{2, 12, "the length of array type 'float[0]' must be from 1 to 256, not 0"}});
+        expect_errors_in(array_type("float[-3]"), {{2, 12, "must be from 1 to 256, not -3"}});
+        expect_errors_in(array_type("int[257]"), {{2, 10, "must be from 1 to 256, not 257"}});
+        expect_errors_in(array_type("float[100000]"), {{2, 12, "must be from 1 to 256, not 100000"}});
+        expect_errors_in(array_type("float[x]"), {{2, 12, "must be an integer from 1 to 256, not 'x'"}});
+        expect_errors_in(array_type("float[1.5]"), {{2, 12, "must be an integer from 1 to 256, not '1.5'"}});
+        expect_errors_in(array_type("float[]"), {{2, 12, "array type 'float[]' has no length"}});
+    }
+    TEST_CASE("arrays of arrays, unclosed brackets, strings and unknown element types") {
+        expect_errors_in(array_type("float[2][3]"), {{2, 14, "arrays of arrays are not supported"}});
+        expect_errors_in(array_type("float[2]x"), {{2, 14, "unexpected 'x' after array type 'float[2]'"}});
+        expect_errors_in(array_type("int[4"), {{2, 9, "'[' of array type 'int[4' is never closed"}});
+        expect_errors_in(array_type("float]"), {{2, 11, "']' without '[' in type 'float]'"}});
+        expect_errors_in(array_type("[3]"), {{2, 6, "names no element type"}});
+        expect_errors_in(array_type("string[3]"), {{2, 6, "arrays of strings are not supported"}});
+        expect_errors_in(array_type("flot[3]"), {{2, 6, "unknown type 'flot'; did you mean 'float'?"}});
+        // In a declaration table, the position is the type's, inside its string.
+        expect_errors(R"~(
+[memory]
+x = { type = "bool[0]", freshness = 1.0 }
+
+[b]
+postcondition = "True"
+)~",
+                      {{2, 20, "must be from 1 to 256, not 0"}});
+    }
+    TEST_CASE("a parameter cannot be an array") {
+        expect_errors(R"~(
+[b]
+params = { p = "int[3]" }
+postcondition = "True"
+)~",
+                      {{2, 20, "type 'int[3]' is an array; only memory keys can be arrays"}});
+    }
+    TEST_CASE("an array key without an index is refused where it stands") {
+        expect_errors_in(array_postcondition("m.isnow(robot.sonar < 0.4)"),
+                         {{8, 26, "'robot.sonar' is an array key (float[16]); a condition reads one element of it"}});
+        expect_errors_in(array_postcondition("robot.sonar[robot.sonar] < 1"), {{8, 30, "is an array key (float[16])"}});
+    }
+    TEST_CASE("a literal index outside the array is an error at the literal") {
+        expect_errors_in(array_postcondition("m.isnow(robot.sonar[16] < 0.4)"),
+                         {{8, 38, "index 16 is outside the array: 'robot.sonar' (float[16]) has elements 0 to 15"}});
+        expect_errors_in(array_postcondition("robot.sonar[-1] < 0.4"), {{8, 30, "index -1 is outside the array"}});
+        expect_errors_in(array_postcondition("robot.sonar[99999999999] < 0.4"), {{8, 30, "index 99999999999 is outside"}});
+    }
+    TEST_CASE("an index that is not an int, or not a literal, parameter or key") {
+        expect_errors_in(array_postcondition("robot.sonar[self.speed] < 1"),
+                         {{8, 30, "an index must be an int, but float 'self.speed' is not"}});
+        expect_errors_in(array_postcondition("robot.sonar[held] < 1"), {{8, 30, "an index must be an int, but bool 'held' is not"}});
+        expect_errors_in(array_postcondition("robot.sonar[2.0] < 1"), {{8, 30, "an index must be an int, but float '2.0' is not"}});
+        expect_errors_in(array_postcondition("robot.sonar[which + 1] < 1"), {{8, 30, "not an expression: 'which + 1'"}});
+        expect_errors_in(array_postcondition("robot.sonar[self.nope] < 1"), {{8, 30, "undeclared parameter 'self.nope'"}});
+    }
+    TEST_CASE("indexing what is not an array key") {
+        expect_errors_in(array_postcondition("held[0] == true"),
+                         {{8, 18, "'held' (bool) is not an array memory key; only a key declared with a length"}});
+        expect_errors_in(array_postcondition("self.side[0] == 1"), {{8, 18, "'self.side' is not an array memory key"}});
+        expect_errors_in(array_postcondition("robot.snar[0] < 1"), {{8, 18, "undeclared memory key 'robot.snar'; did you mean 'robot.sonar'?"}});
+    }
+    TEST_CASE("the syntax of an index: one, closed, not empty") {
+        expect_errors_in(array_postcondition("robot.sonar[0][1] < 1"), {{8, 32, "takes one index; arrays of arrays are not supported"}});
+        expect_errors_in(array_postcondition("robot.sonar[] < 1"), {{8, 30, "'[]' needs an index inside"}});
+        expect_errors_in(array_postcondition("robot.sonar[1 < 1"), {{8, 29, "'[' is never closed"}});
+        expect_errors_in(array_postcondition("robot.sonar[1) < 1"), {{8, 31, "expected ']' but found ')'"}});
+        expect_errors_in(array_postcondition("robot.sonar]0] < 1"), {{8, 29, "unexpected ']' after the end of the condition"}});
+    }
+    TEST_CASE("an element is typed as the array's elements; m.wasever cannot read a parameter index") {
+        expect_errors_in(array_postcondition("robot.sonar[0] == true"),
+                         {{8, 36, "type mismatch: '==' compares float 'robot.sonar[0]' with bool 'true'"}});
+        expect_errors_in(array_postcondition("m.wasever(robot.sonar[self.side] < 0.4)"),
+                         {{8, 40, "m.wasever(...) cannot read a parameter"}});
+    }
+    TEST_CASE("valid: literal indices at both ends, a parameter, an int key, bool and enumeration elements") {
+        const borg::gen::generate_result r = borg::gen::generate(std::string(file_name), config_text(R"~(
+[types]
+place = ["kitchen", "hall"]
+
+[memory]
+"robot.sonar" = { type = "float[16]", freshness = 0.5 }
+"door.open"   = " bool [ 3 ] "
+"seen.at"     = "place[2]"
+"one"         = "int[1]"
+"wide"        = "bool[256]"
+which         = "int"
+
+[b]
+params        = { side = "int" }
+postcondition = "m.isnow(robot.sonar[0] < 0.4 and robot.sonar[15] > 0.1) and robot.sonar[self.side] < 1"
+exception     = "m.wasever(door.open[which] == true) or seen.at[1] == 'hall' or one[0] == -1 or wide[255]"
+)~"));
+        INFO(r.errors);
+        REQUIRE(r.ok());
+        CHECK(r.header.find("static constexpr std::size_t extent = 16;") != std::string::npos);
+        CHECK(r.header.find("static constexpr std::size_t extent = 3;") != std::string::npos);
+        CHECK(r.header.find("static constexpr std::size_t extent = 256;") != std::string::npos);
+        CHECK(r.header.find("::borg_behaviors::mem::robot_sonar[borg::index<15>]") != std::string::npos);
+        CHECK(r.header.find("::borg_behaviors::mem::robot_sonar[borg::param<\"side\", &::borg_behaviors::b_params::side>]") !=
+              std::string::npos);
+        CHECK(r.header.find("::borg_behaviors::mem::door_open[::borg_behaviors::mem::which]") != std::string::npos);
+    }
+}
