@@ -538,9 +538,9 @@ def case_kill(run):
     sim.signal(signal.SIGKILL)
     t_kill = time.monotonic()
     run.note("SIGKILL sim")
-    _, l_closed = run.journal.wait_for(lambda l: l.who == "client" and LINK_RE.match(l.text)
+    _, l_closed = run.journal.wait_for(lambda l: l.who == "client" and l.t >= t_kill and LINK_RE.match(l.text)
                                        and LINK_RE.match(l.text).group(2) != "connected", EXIT_AFTER_LOSS,
-                                       "the client's link status after the kill", start=0, alive=client)
+                                       "the client's link status after the kill", alive=client)
     m = LINK_RE.match(l_closed.text)
     run.measure(f"kill -> client's 'link {m.group(2)}': {l_closed.t - t_kill:.3f} s")
     check(m.group(2) == "closed", f"the client said the link is {m.group(2)}, not closed, after the server died")
