@@ -11,7 +11,9 @@ borg_add_doctest(test_body_client
   SOURCES
     test_connection.cpp
     test_commands.cpp
+    test_actions.cpp
     test_memory.cpp
+    test_sonar_memory.cpp
     test_executive.cpp
   LABELS body
   LIBRARIES Threads::Threads)

@@ -23,11 +23,16 @@
 //   gripper.outer_beam            bool   the outer break-beam is broken (DIGIN 0x04)
 //   sonar.front, sonar.rear       float  m: the nearest range of the discs looking
 //   sonar.left, sonar.right       float     ahead (within 45 degrees), behind, left, right
+//   robot.sonar                   float[N] m: disc i's range in element i
 //
 // The gripper keys are written only when the SIP carries GRIP_STATE (and the
 // beams only with DIGIN); a sonar key only when a disc of its group was read
-// in this SIP. A key declared with another type than the one above is a
-// build error naming the key.
+// in this SIP. robot.sonar is an array key of any length N: element i is
+// written, with the SIP's time, when disc i was read in this SIP (a SIP
+// carries only some discs), so each element has its own freshness; discs
+// the robot has beyond N are ignored, elements beyond its discs are never
+// written. A key declared with another type than the one above is a build
+// error naming the key.
 #pragma once
 
 #include <cmath>
@@ -58,6 +63,24 @@ constexpr bool write_if_declared(Memory& memory, const V& v, seconds now) noexce
             static_assert(std::is_same_v<T, double>, "borg body: this robot key must be declared \"float\" in [memory]");
         }
         return memory.template write<K>(v, now) == write_status::ok;
+    }
+}
+
+/// Writes each disc read in the last SIP into element i of the float array
+/// key robot.sonar, if the schema declares it.
+template <class Memory>
+constexpr void write_sonar_ranges(Memory& memory, const pioneer_state& s, seconds now) noexcept {
+    using K = find_key_t<typename Memory::schema, "robot.sonar">;
+    if constexpr (!std::is_void_v<K>) {
+        static_assert(array_key<K> && std::is_same_v<typename K::type, double>,
+                      "borg body: robot.sonar must be declared \"float[N]\" in [memory]");
+        if constexpr (array_key<K>) {
+            const std::size_t discs = s.params ? s.params->sonar.size() : arcos::max_sonar;
+            for (std::size_t i = 0; i != K::extent && i != discs && i != arcos::max_sonar; ++i) {
+                const auto& r = s.sip.sonar[i];
+                if (r.fresh) memory.write(K{}, i, r.range, now);
+            }
+        }
     }
 }
 
@@ -137,6 +160,7 @@ void write_robot_state(Memory& memory, const pioneer_state& s, seconds now) noex
     sonar.template operator()<"sonar.rear">(sonar_group::rear);
     sonar.template operator()<"sonar.left">(sonar_group::left);
     sonar.template operator()<"sonar.right">(sonar_group::right);
+    write_sonar_ranges(memory, s, now);
 }
 
 }  // namespace borg::body
