@@ -1,19 +1,47 @@
-// pioneer-sim: a simulated Pioneer 3-DX (p3dx-sh) that serves ARCOS over TCP.
+// pioneer-sim: a simulated Pioneer 3-DX (p3dx-sh) that serves ARCOS over TCP, or over a pseudo-terminal.
 //
-//   pioneer-sim [--port 8101] [--bind 127.0.0.1] [--world FILE] [--cycle-ms 100] [--seed N] [--verbose]
+//   pioneer-sim [--port 8101] [--bind 127.0.0.1] [--pty PATH] [--world FILE] [--cycle-ms 100] [--seed N]
+//               [--handshake-timeout 5] [--idle-timeout 10] [--output-timeout 3]
+//               [--noise FRACTION] [--noise-in FRACTION] [--noise-seed 1]
+//               [--log-commands] [--log-sips] [--verbose]
 //
 // ARIA connects to it as to a robot (`-remoteHost 127.0.0.1 -remoteRobotTcpPort 8101`), and so does
-// borg's own client. One client at a time; the next may connect when it leaves. Prints what happens
-// (client connected, handshake, session open, CLOSE, disconnected, watchdog) on stdout, one line
-// each, with the seconds since start. SIGINT or SIGTERM stop it cleanly (exit status 0). Bad
-// arguments, an unreadable or wrong world file, or an address that cannot be bound stop it with a
-// message on stderr (exit status 2 for arguments, 1 otherwise).
+// borg's own client. One client at a time; the next may connect when it leaves. No client can hold
+// the slot: one that has not opened a session (OPEN) --handshake-timeout seconds after connecting,
+// one that in a session sends no complete packet for --idle-timeout seconds, and one whose output
+// has not drained for --output-timeout seconds (it does not read) is dropped, with one line saying
+// why (0 turns a timeout off). The robot's watchdog, which only stops the motors when the client's
+// packets stop for 2 s, is separate and shorter than the idle timeout. A flood from the client does
+// not delay the SIPs (each turn reads a bounded amount). After the process was stopped (SIGSTOP,
+// SIGCONT) it carries on: simulated time skips the pause (one line says so) instead of sending the
+// SIPs it missed.
+//
+// --pty PATH serves the same session over a pseudo-terminal instead of TCP (not with --port or
+// --bind): PATH becomes a symlink to the slave device (a file there that is not a symlink is never
+// replaced; the symlink is removed at exit), and a client opens PATH as a serial port
+// (borg::body::serial_port::open(PATH, 9600)). A session lasts while the client keeps it open;
+// the next open starts a fresh one. The same timeouts apply: a dropped client's pty is closed and
+// a new one served behind PATH.
+//
+// --noise and --noise-in (0 to 1) replace each byte sent, or received before decoding, by a random
+// byte with that probability, the same for the same --noise-seed (each client starts the
+// sequence again). --seed is the robot's own noise (wheel slip, sonar).
+//
+// Prints what happens (client connected, handshake, session open, CLOSE, disconnected, dropped,
+// watchdog) on stdout, one line each, with the seconds since start, flushed at once.
+// --log-commands adds a line for every command read, PULSE included ("[   t.ttt] <- NAME value");
+// --verbose adds the handshake steps and the commands but PULSE; --log-sips a line for every SIP
+// ("[   t.ttt] -> SIP <n>", n from 1 in each session). SIGINT or SIGTERM stop it cleanly (exit
+// status 0). Bad arguments, an unreadable or wrong world file, an address that cannot be bound or
+// a pty path that cannot be used stop it with a message on stderr (exit status 2 for arguments,
+// 1 otherwise).
 #include <arpa/inet.h>
 #include <netinet/in.h>
 #include <signal.h>
 
 #include <atomic>
 #include <charconv>
+#include <cmath>
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
@@ -26,6 +54,8 @@
 #include <fmt/core.h>
 
 #include "borg/body/arcos/commands.hpp"
+#include "borg/sim/noise.hpp"
+#include "borg/sim/pty_server.hpp"
 #include "borg/sim/robot.hpp"
 #include "borg/sim/server.hpp"
 #include "borg/sim/tcp_server.hpp"
@@ -98,8 +128,9 @@ std::string_view command_name(std::uint8_t n, sim::server_state at) {
     }
 }
 
-void log_command(void*, const arcos::client_command& c, sim::server_state at) {
-    if (c.number == 0 && at == sim::server_state::open) return;  // PULSE: too many to print
+/// The observer for --verbose (context null: PULSE left out) and --log-commands (every command).
+void log_command(void* every, const arcos::client_command& c, sim::server_state at) {
+    if (every == nullptr && c.number == 0 && at == sim::server_state::open) return;  // PULSE: too many for --verbose
     const std::string_view name = command_name(c.number, at);
     std::string text = name.empty() ? fmt::format("<- command {} (ignored)", c.number) : fmt::format("<- {}", name);
     if (c.has_int) text += fmt::format(" {}", c.value);
@@ -120,6 +151,19 @@ CLI::Validator integer_in(long lo, long hi) {
         fmt::format("INT in [{} - {}]", lo, hi));
 }
 
+/// A validator for a number within lo..hi.
+CLI::Validator number_in(double lo, double hi) {
+    return CLI::Validator(
+        [lo, hi](std::string& s) -> std::string {
+            double v = 0;
+            const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
+            if (ec != std::errc{} || end != s.data() + s.size() || !std::isfinite(v)) return "'" + s + "' is not a number";
+            if (v < lo || v > hi) return fmt::format("{} is not in the range {} to {}", s, lo, hi);
+            return {};
+        },
+        fmt::format("NUMBER in [{} - {}]", lo, hi));
+}
+
 std::string plural(std::size_t n, std::string_view word) {
     return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
 }
@@ -134,19 +178,23 @@ bool numeric_address(const std::string& s) {
 }  // namespace
 
 int main(int argc, char** argv) {
-    CLI::App app{"pioneer-sim: a simulated Pioneer 3-DX (p3dx-sh) that serves ARCOS over TCP.\n"
-                 "One client at a time; SIGINT or SIGTERM stop it.",
+    CLI::App app{"pioneer-sim: a simulated Pioneer 3-DX (p3dx-sh) that serves ARCOS over TCP or a pseudo-terminal.\n"
+                 "One client at a time; a client that does not open a session, goes silent or does not read is dropped\n"
+                 "by the timeouts. SIGINT or SIGTERM stop it.",
                  "pioneer-sim"};
     int port = 8101;
     std::string bind = "127.0.0.1";
+    std::string pty_path;
     std::string world_file;
     int cycle_ms = 100;
     std::uint64_t seed = 0;
     bool verbose = false;
-    app.add_option("--port", port, "TCP port to listen on (0: any free port)")
+    bool log_commands = false;
+    sim::session_options session;
+    auto* port_opt = app.add_option("--port", port, "TCP port to listen on (0: any free port)")
         ->capture_default_str()
         ->check(integer_in(0, 65535));
-    app.add_option("--bind", bind, "address to listen on: numeric IPv4 or IPv6, or localhost")
+    auto* bind_opt = app.add_option("--bind", bind, "address to listen on: numeric IPv4 or IPv6, or localhost")
         ->capture_default_str()
         ->check(CLI::Validator(
             [](std::string& s) -> std::string {
@@ -154,13 +202,46 @@ int main(int argc, char** argv) {
                                           : "'" + s + "' is not a numeric IPv4 or IPv6 address (nor localhost)";
             },
             "ADDRESS"));
+    app.add_option("--pty", pty_path,
+                   "serve over a pseudo-terminal instead of TCP: PATH becomes a symlink to its slave device "
+                   "(an existing file that is not a symlink is refused), removed at exit")
+        ->excludes(port_opt)
+        ->excludes(bind_opt)
+        ->check(CLI::Validator(
+            [](std::string& s) -> std::string { return s.empty() ? "the path is empty" : std::string{}; }, "PATH"));
     app.add_option("--world", world_file, "world file (walls, locations, objects, start pose); default: an empty world")
         ->check(CLI::ExistingFile);
     app.add_option("--cycle-ms", cycle_ms, "SIP cycle in milliseconds (10 to 255)")
         ->capture_default_str()
         ->check(integer_in(10, 255));
-    auto* seed_opt = app.add_option("--seed", seed, "turn on noise (wheel slip, sonar) with this seed");
-    app.add_flag("--verbose,-v", verbose, "print every command received and every handshake step");
+    auto* seed_opt = app.add_option("--seed", seed, "turn on the robot's noise (wheel slip, sonar) with this seed");
+    app.add_option("--handshake-timeout", session.handshake_timeout,
+                   "seconds a client may stay connected without opening a session (OPEN) before it is dropped "
+                   "(0: never)")
+        ->capture_default_str()
+        ->check(number_in(0, 3600));
+    app.add_option("--idle-timeout", session.idle_timeout,
+                   "seconds without a complete packet in a session before the client is dropped (0: never); "
+                   "the robot's watchdog, which stops the motors after 2 s, is separate")
+        ->capture_default_str()
+        ->check(number_in(0, 3600));
+    app.add_option("--output-timeout", session.output_timeout,
+                   "seconds the output to a client may stay undrained (it does not read) before it is dropped "
+                   "(0: never)")
+        ->capture_default_str()
+        ->check(number_in(0, 3600));
+    app.add_option("--noise", session.noise_out,
+                   "probability (0 to 1) that each byte sent is replaced by a random byte")
+        ->capture_default_str()
+        ->check(number_in(0, 1));
+    app.add_option("--noise-in", session.noise_in,
+                   "probability (0 to 1) that each byte received is replaced by a random byte, before decoding")
+        ->capture_default_str()
+        ->check(number_in(0, 1));
+    app.add_option("--noise-seed", session.noise_seed, "seed of --noise and --noise-in")->capture_default_str();
+    app.add_flag("--log-commands", log_commands, "print every command received, PULSE included");
+    app.add_flag("--log-sips", session.log_sips, "print a line for every SIP sent");
+    app.add_flag("--verbose,-v", verbose, "print every handshake step and every command received but PULSE");
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -193,14 +274,13 @@ int main(int argc, char** argv) {
     sim::server_options so;
     so.cycle = cycle_ms / 1000.0;
     auto server = std::make_unique<sim::arcos_server>(*bot, so);
-    if (verbose) server->set_observer(&log_command, nullptr);
-
-    sim::tcp_options to;
-    to.bind = bind;
-    to.port = static_cast<std::uint16_t>(port);
-    to.verbose = verbose;
-    sim::tcp_server tcp{*server, to};
-    tcp.set_log([](std::string_view s) { say(s); });
+    static int every_command = 1;
+    if (log_commands) {
+        server->set_observer(&log_command, &every_command);
+    } else if (verbose) {
+        server->set_observer(&log_command, nullptr);
+    }
+    session.verbose = verbose;
 
     struct sigaction sa{};
     sa.sa_handler = on_signal;
@@ -210,10 +290,32 @@ int main(int argc, char** argv) {
     sigaction(SIGTERM, &sa, nullptr);
     signal(SIGPIPE, SIG_IGN);
 
+    std::unique_ptr<sim::tcp_server> tcp;
+    std::unique_ptr<sim::pty_server> pty;
     std::string error;
-    if (!tcp.start(error)) {
-        fmt::print(stderr, "pioneer-sim: {}\n", error);
-        return 1;
+    if (pty_path.empty()) {
+        sim::tcp_options to;
+        to.bind = bind;
+        to.port = static_cast<std::uint16_t>(port);
+        to.verbose = verbose;
+        to.session = session;
+        tcp = std::make_unique<sim::tcp_server>(*server, to);
+        tcp->set_log([](std::string_view s) { say(s); });
+        if (!tcp->start(error)) {
+            fmt::print(stderr, "pioneer-sim: {}\n", error);
+            return 1;
+        }
+    } else {
+        sim::pty_options po;
+        po.path = pty_path;
+        po.verbose = verbose;
+        po.session = session;
+        pty = std::make_unique<sim::pty_server>(*server, po);
+        pty->set_log([](std::string_view s) { say(s); });
+        if (!pty->start(error)) {
+            fmt::print(stderr, "pioneer-sim: --pty: {}\n", error);
+            return 1;
+        }
     }
 
     const auto& start = bot->true_pose();
@@ -226,9 +328,24 @@ int main(int argc, char** argv) {
     }
     say(fmt::format("robot p3dx-sh at x {:.3f} m, y {:.3f} m, heading {:.1f} deg; noise {}", start.x, start.y,
                     start.th * sim::rad_to_deg, ro.noise.enabled ? fmt::format("on (seed {})", seed) : "off"));
-    say(fmt::format("listening on {}:{} (SIP every {} ms)", tcp.bind_address(), tcp.port(), cycle_ms));
-
-    tcp.run(stop_requested);
+    const auto secs = [](double s) { return s > 0 ? fmt::format("{:g} s", s) : std::string{"off"}; };
+    say(fmt::format("timeouts: handshake {}, idle {}, output {} (the watchdog stops the motors after {:g} s)",
+                    secs(session.handshake_timeout), secs(session.idle_timeout), secs(session.output_timeout),
+                    so.watchdog));
+    if (session.noise_out > 0 || session.noise_in > 0) {
+        say(fmt::format("line noise: {:g} of the bytes sent, {:g} of the bytes received replaced (noise seed {})",
+                        session.noise_out, session.noise_in, session.noise_seed));
+    }
+    int status = 0;
+    if (tcp) {
+        say(fmt::format("listening on {}:{} (SIP every {} ms)", tcp->bind_address(), tcp->port(), cycle_ms));
+        tcp->run(stop_requested);
+    } else {
+        say(fmt::format("waiting for a client on {} (SIP every {} ms)", pty->path(), cycle_ms));
+        pty->run(stop_requested);
+        if (!pty->serving()) status = 1;
+        pty->close();
+    }
     say("stopped");
-    return 0;
+    return status;
 }

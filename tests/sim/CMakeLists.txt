@@ -53,6 +53,24 @@ if(TARGET pioneer-sim)
     --world ${CMAKE_CURRENT_SOURCE_DIR}/worlds/broken.world)
   borg_sim_cli_test(extra "The following argument was not expected: extra" extra)
   borg_sim_cli_test(help "--cycle-ms" --help)
+  borg_sim_cli_test(help_options
+    "--pty.*--handshake-timeout.*--idle-timeout.*--output-timeout.*--noise.*--noise-in.*--noise-seed.*--log-commands.*--log-sips"
+    --help)
+  borg_sim_cli_test(handshake_timeout_word "--handshake-timeout: 'soon' is not a number" --handshake-timeout soon)
+  borg_sim_cli_test(handshake_timeout_range "--handshake-timeout: -1 is not in the range 0 to 3600" --handshake-timeout -1)
+  borg_sim_cli_test(idle_timeout_range "--idle-timeout: 5000 is not in the range 0 to 3600" --idle-timeout 5000)
+  borg_sim_cli_test(idle_timeout_nan "--idle-timeout: 'nan' is not a number" --idle-timeout nan)
+  borg_sim_cli_test(output_timeout_range "--output-timeout: -0.5 is not in the range 0 to 3600" --output-timeout -0.5)
+  borg_sim_cli_test(output_timeout_word "--output-timeout: '3s' is not a number" --output-timeout 3s)
+  borg_sim_cli_test(noise_range "--noise: 1.5 is not in the range 0 to 1" --noise 1.5)
+  borg_sim_cli_test(noise_word "--noise: 'lots' is not a number" --noise lots)
+  borg_sim_cli_test(noise_in_range "--noise-in: -0.1 is not in the range 0 to 1" --noise-in -0.1)
+  borg_sim_cli_test(noise_seed "Could not convert: --noise-seed = x" --noise-seed x)
+  borg_sim_cli_test(pty_and_port "--port excludes --pty" --pty ${CMAKE_CURRENT_BINARY_DIR}/never.pty --port 8101)
+  borg_sim_cli_test(pty_and_bind "--bind excludes --pty" --pty ${CMAKE_CURRENT_BINARY_DIR}/never.pty --bind 127.0.0.1)
+  file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/not-a-symlink "pioneer-sim must not replace this file\n")
+  borg_sim_cli_test(pty_not_symlink "--pty: [^\n]*not-a-symlink exists and is not a symlink: not replacing it"
+    --pty ${CMAKE_CURRENT_BINARY_DIR}/not-a-symlink)
 
   find_program(BORG_TIMEOUT_PROGRAM timeout)
   if(BORG_TIMEOUT_PROGRAM)
@@ -61,5 +79,23 @@ if(TARGET pioneer-sim)
               --port 0 --world ${PROJECT_SOURCE_DIR}/sim/worlds/apartment.world)
     set_tests_properties(sim.cli.runs_and_stops PROPERTIES LABELS body TIMEOUT 20
       PASS_REGULAR_EXPRESSION "world 'apartment' from [^\n]*: [0-9]+ walls, 4 locations, 1 object.*listening on 127\\.0\\.0\\.1:[0-9]+.*stopped")
+    add_test(NAME sim.cli.noise_line
+      COMMAND ${BORG_TIMEOUT_PROGRAM} --signal=INT 1 $<TARGET_FILE:pioneer-sim>
+              --port 0 --noise 0.25 --noise-in 0.5 --noise-seed 7 --handshake-timeout 2 --idle-timeout 0)
+    set_tests_properties(sim.cli.noise_line PROPERTIES LABELS body TIMEOUT 20
+      PASS_REGULAR_EXPRESSION "timeouts: handshake 2 s, idle off, output 3 s.*line noise: 0.25 of the bytes sent, 0.5 of the bytes received replaced \\(noise seed 7\\).*stopped")
+    # --pty: the symlink is made, and removed at exit.
+    add_test(NAME sim.cli.runs_on_pty
+      COMMAND ${BORG_TIMEOUT_PROGRAM} --signal=INT 2 $<TARGET_FILE:pioneer-sim> --pty ${CMAKE_CURRENT_BINARY_DIR}/cli.pty)
+    set_tests_properties(sim.cli.runs_on_pty PROPERTIES LABELS body TIMEOUT 20
+      PASS_REGULAR_EXPRESSION "serving on pty /dev/pts/[0-9]+ \\([^\n]*cli\\.pty\\).*waiting for a client on [^\n]*cli\\.pty.*removed the symlink [^\n]*cli\\.pty.*stopped")
+  endif()
+
+  # --log-commands and --log-sips through a pipe, with a client on TCP.
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_FOUND)
+    add_test(NAME sim.cli.log_lines
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/cli_log_lines.py $<TARGET_FILE:pioneer-sim>)
+    set_tests_properties(sim.cli.log_lines PROPERTIES LABELS body TIMEOUT 30)
   endif()
 endif()

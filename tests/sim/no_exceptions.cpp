@@ -1,7 +1,8 @@
 // The simulator's core (world, robot, server, in-process link) builds with
 // -fno-exceptions -fno-rtti, and a whole session on simulated time (world
 // text parsed, handshake, OPEN, CONFIG, driving, turning, the gripper, the
-// watchdog, CLOSE, a second session) runs without one heap allocation.
+// watchdog, CLOSE, a second session, the line-noise corruptor) runs without
+// one heap allocation.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "borg/body/arcos/decoder.hpp"
 #include "borg/body/arcos/sip.hpp"
 #include "borg/sim/link.hpp"
+#include "borg/sim/noise.hpp"
 #include "borg/sim/robot.hpp"
 #include "borg/sim/server.hpp"
 #include "borg/sim/world.hpp"
@@ -114,6 +116,13 @@ int main() {
     expect(server->state() == sim::server_state::sync0, "CLOSE ended the session");
     session();
     expect(sips > 300, "a second session");
+    {
+        // The line-noise corruptor (pioneer-sim --noise) on the same terms.
+        sim::byte_noise noise{0.5, 3};
+        std::uint8_t bytes[256]{};
+        noise.apply(bytes, sizeof bytes);
+        expect(noise.corrupted() > 64 && noise.corrupted() < 192, "byte_noise replaced about half the bytes");
+    }
 #ifdef BORG_COUNT_ALLOCATIONS
     if (borg_test::allocations() != before) {
         std::fprintf(stderr, "sim no_exceptions: %zu heap allocations during the sessions\n", borg_test::allocations() - before);

@@ -2,185 +2,21 @@
 // does the handshake, gets SIPs, drives, is refused as a second client,
 // disconnects, connects again, and sends CLOSE. Every wait has a timeout,
 // so a broken server fails the test instead of hanging it.
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <netinet/tcp.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
-
-#include <atomic>
 #include <chrono>
-#include <cstring>
-#include <deque>
-#include <functional>
-#include <mutex>
-#include <optional>
 #include <string>
 #include <thread>
-#include <vector>
 
 #include <doctest/doctest.h>
 
 #include "borg/body/arcos/commands.hpp"
-#include "borg/body/arcos/decoder.hpp"
-#include "borg/body/arcos/identity.hpp"
 #include "borg/body/arcos/sip.hpp"
 #include "borg/sim/robot.hpp"
 #include "borg/sim/server.hpp"
 #include "borg/sim/tcp_server.hpp"
 #include "borg/sim/world.hpp"
+#include "tcp_test_util.hpp"
 
-namespace sim = borg::sim;
-namespace arcos = borg::body::arcos;
-
-namespace {
-
-using clock_type = std::chrono::steady_clock;
-
-double since(clock_type::time_point t0) { return std::chrono::duration<double>(clock_type::now() - t0).count(); }
-
-/// A blocking-free client on a plain socket.
-class tcp_client {
-public:
-    tcp_client() = default;
-    tcp_client(const tcp_client&) = delete;
-    tcp_client& operator=(const tcp_client&) = delete;
-    ~tcp_client() { close(); }
-
-    bool connect(std::uint16_t port) {
-        close();
-        fd_ = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-        if (fd_ < 0) return false;
-        sockaddr_in a{};
-        a.sin_family = AF_INET;
-        a.sin_port = htons(port);
-        a.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-        if (::connect(fd_, reinterpret_cast<sockaddr*>(&a), sizeof a) != 0) {
-            close();
-            return false;
-        }
-        const int one = 1;
-        ::setsockopt(fd_, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-        eof_ = false;
-        inbox_.clear();
-        decoder_.reset();
-        return true;
-    }
-    void close() {
-        if (fd_ >= 0) ::close(fd_);
-        fd_ = -1;
-    }
-    bool send(const arcos::packet& p) {
-        return fd_ >= 0 && ::send(fd_, p.wire().data(), p.wire().size(), MSG_NOSIGNAL) ==
-                               static_cast<ssize_t>(p.wire().size());
-    }
-    /// Reads for up to `timeout` s until a packet satisfies `want` (which is
-    /// returned, and everything before it dropped).
-    std::optional<arcos::packet> wait_for(const std::function<bool(const arcos::packet&)>& want, double timeout) {
-        const auto t0 = clock_type::now();
-        for (;;) {
-            while (!inbox_.empty()) {
-                const arcos::packet p = inbox_.front();
-                inbox_.pop_front();
-                if (want(p)) return p;
-            }
-            const double left = timeout - since(t0);
-            if (left <= 0 || !read_some(left)) return std::nullopt;
-        }
-    }
-    std::optional<arcos::packet> wait_type(std::uint8_t type, double timeout = 1.5) {
-        return wait_for([type](const arcos::packet& p) { return p.type() == type; }, timeout);
-    }
-    std::optional<arcos::packet> wait_sip(double timeout = 1.5) {
-        return wait_for([](const arcos::packet& p) { return arcos::is_sip_type(p.type()); }, timeout);
-    }
-    /// Whether the server hangs up within `timeout` s.
-    bool wait_hang_up(double timeout) {
-        const auto t0 = clock_type::now();
-        while (!eof_) {
-            const double left = timeout - since(t0);
-            if (left <= 0) return false;
-            if (!read_some(left) && !eof_) return false;
-        }
-        return true;
-    }
-
-private:
-    /// Waits up to `timeout` s for bytes; false on timeout or end of stream.
-    bool read_some(double timeout) {
-        if (fd_ < 0 || eof_) return false;
-        pollfd p{fd_, POLLIN, 0};
-        const int r = ::poll(&p, 1, static_cast<int>(timeout * 1000) + 1);
-        if (r <= 0) return false;
-        std::uint8_t buf[2048];
-        const ssize_t n = ::recv(fd_, buf, sizeof buf, 0);
-        if (n <= 0) {
-            eof_ = true;
-            return false;
-        }
-        decoder_.feed(arcos::byte_span{buf, static_cast<std::size_t>(n)}, since(start_),
-                      [this](arcos::packet_view v) { inbox_.emplace_back(v); });
-        return true;
-    }
-
-    int fd_ = -1;
-    bool eof_ = false;
-    arcos::decoder decoder_{arcos::client_packet_types()};
-    std::deque<arcos::packet> inbox_;
-    clock_type::time_point start_ = clock_type::now();
-};
-
-/// The handshake and OPEN; the identity from SYNC2.
-bool handshake(tcp_client& c) {
-    if (!c.send(arcos::cmd::sync0()) || !c.wait_type(0)) return false;
-    if (!c.send(arcos::cmd::sync1()) || !c.wait_type(1)) return false;
-    if (!c.send(arcos::cmd::sync2())) return false;
-    const auto reply = c.wait_type(2);
-    if (!reply) return false;
-    const auto who = arcos::parse_sync2_reply(reply->view());
-    if (!who || who->subclass != "p3dx-sh") return false;
-    return c.send(arcos::command_packet(arcos::command::open, 1));
-}
-
-/// A server thread, stopped and joined however the test ends.
-struct served {
-    sim::world world;
-    sim::robot bot{world};
-    sim::arcos_server server{bot};
-    sim::tcp_server tcp{server, {"127.0.0.1", 0, true}};
-    std::atomic<bool> stop{false};
-    std::mutex log_mutex;
-    std::vector<std::string> log;
-    std::thread thread;
-
-    bool start() {
-        tcp.set_log([this](std::string_view s) {
-            std::lock_guard<std::mutex> lock{log_mutex};
-            log.emplace_back(s);
-        });
-        std::string error;
-        if (!tcp.start(error)) {
-            MESSAGE("tcp start: ", error);
-            return false;
-        }
-        thread = std::thread([this] { tcp.run(stop); });
-        return true;
-    }
-    ~served() {
-        stop = true;
-        if (thread.joinable()) thread.join();
-    }
-    bool logged(std::string_view part) {
-        std::lock_guard<std::mutex> lock{log_mutex};
-        for (const auto& l : log) {
-            if (l.find(part) != std::string::npos) return true;
-        }
-        return false;
-    }
-};
-
-}  // namespace
+using namespace tcp_test;
 
 TEST_CASE("tcp: handshake, SIPs, driving, reconnecting, CLOSE over loopback") {
     static served s;  // large: not on the stack
