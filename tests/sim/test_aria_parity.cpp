@@ -172,7 +172,7 @@ TEST_CASE("aria parity: SIM_STAT and the SIMSTAT packet") {
         REQUIRE(s.size() == 1);
         CHECK(s[0].view().count() == 59);
         CHECK(to_hex(of(s[0].data())) ==
-              to_hex(hex("00 00  00 00 00 00  64 00 64 00 64 00"
+              to_hex(hex("00 00  00 00 00 00  64 00 64 00 0a 00"
                          "e8 03 00 00  30 f8 ff ff  00 00 00 00  5a 00 00 00"
                          "00 00 00 00  00 00 00 00  00 00 00 00  ff ff ff ff"
                          "00 00 00 00  00 00 00 00  00 00 00 00")));
@@ -225,7 +225,7 @@ TEST_CASE("aria parity: SIM_STAT and the SIMSTAT packet") {
         CHECK(p.th == doctest::Approx(std::numbers::pi / 2));
         CHECK(s.sim_interval_ms == 100);
         CHECK(s.real_interval_ms == 100);
-        CHECK(s.last_interval_ms == 100);
+        CHECK(s.last_interval_ms == 10);  // the rig steps 10 ms at a time
         CHECK(s.gps_quality == -1);
         CHECK_FALSE(s.georeferenced());
     }
