@@ -151,7 +151,8 @@ struct memory_key<Key> {
     /// A constant index, checked against the extent: mem::robot_sonar[borg::index<2>].
     template <std::int64_t I>
     constexpr auto operator[](index_literal<I>) const noexcept {
-        static_assert(array_index_in_range<Key, I>::value);
+        constexpr bool in_range = array_index_in_range<Key, I>::value;  // its static_assert, once
+        (void)in_range;
         return memory_element<Key, index_literal<I>>{};
     }
     /// An index computed when the condition is evaluated: an int parameter
