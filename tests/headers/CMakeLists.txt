@@ -6,7 +6,8 @@
 #   headers.<path>                  e.g. headers.body/serial_port.hpp
 # Host-only (they need POSIX: file descriptors, sockets, termios):
 # body/fd_transport.hpp, body/serial_port.hpp, body/tcp_client.hpp,
-# sim/tcp_server.hpp, select/file_storage.hpp. Every other public header
+# sim/fd_session.hpp, sim/pty_server.hpp, sim/tcp_server.hpp,
+# select/file_storage.hpp. Every other public header
 # builds for a bare-metal target too (the firmware test builds some of them).
 #
 # The compiler matrix: BORG_COMPILER_MATRIX lists further compilers (e.g.
