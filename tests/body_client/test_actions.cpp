@@ -309,9 +309,14 @@ TEST_CASE("merger: refused requests say which action and why, and leave the chan
     CHECK(m.last_refusal().text().view().starts_with("SETA: "));
     // What was asked before stands: MOVE 500 and SETV 300, nothing else.
     CHECK(emit(m, 0.0) == cmds{of(arcos::command::setv, 300), of(arcos::command::move, 500), of(arcos::command::rvel, 0)});
+    // The typed calls that return nothing ignore a value that is not a number, and say so.
+    m.set_velocity(0.1, NAN);
+    CHECK(m.last_refusal().text().view() == "set_rotation: the rate is not a number");
+    m.set_wheels(INFINITY, 0.0);
+    CHECK(m.last_refusal().text().view() == "set_wheels: a wheel speed is not a number");
     // DHEAD of exactly 180 degrees is a turn (either way).
     CHECK(m.act(DHEAD, pi));
-    CHECK(emit(m, 0.1) == cmds{of(arcos::command::dhead, 180)});
+    CHECK(emit(m, 0.1) == cmds{of(arcos::command::vel, 100), of(arcos::command::dhead, 180)});
 }
 
 // ------------------------------------------------------------------ against the simulated Pioneer

@@ -293,7 +293,7 @@ public:
 
     /// Translation, m/s.
     void set_translation(double v) noexcept {
-        if (!std::isfinite(v)) return;
+        if (!std::isfinite(v)) return (void)refuse("set_translation", "the speed is not a number");
         enter_velocity_mode();
         trans_kind_ = translation_kind::speed;
         trans_ = v;
@@ -302,7 +302,7 @@ public:
     }
     /// Rotation rate, rad/s, counter-clockwise positive.
     void set_rotation(double w) noexcept {
-        if (!std::isfinite(w)) return;
+        if (!std::isfinite(w)) return (void)refuse("set_rotation", "the rate is not a number");
         enter_velocity_mode();
         rot_kind_ = rotation_kind::rate;
         rot_ = w;
@@ -316,7 +316,7 @@ public:
     }
     /// Absolute heading, rad, in the odometry frame.
     void set_heading(double th) noexcept {
-        if (!std::isfinite(th)) return;
+        if (!std::isfinite(th)) return (void)refuse("set_heading", "the heading is not a number");
         enter_velocity_mode();
         rot_kind_ = rotation_kind::heading;
         heading_ = th;
@@ -352,7 +352,8 @@ public:
     }
     /// Wheel speeds, m/s (VEL2).
     void set_wheels(double left, double right) noexcept {
-        if (!std::isfinite(left) || !std::isfinite(right)) return;
+        if (!std::isfinite(left) || !std::isfinite(right))
+            return (void)refuse("set_wheels", "a wheel speed is not a number");
         mode_ = motion_mode::wheels;
         left_ = left;
         right_ = right;
@@ -449,8 +450,9 @@ public:
         motors_requested_ = true;
     }
 
-    /// The last request refused (by act() or a typed call that returns
-    /// false), and why; empty if none was.
+    /// The last request refused (by act() or a typed call: those that
+    /// return bool return false; set_velocity and the other void ones
+    /// ignore a value that is not a number), and why; empty if none was.
     [[nodiscard]] const request_refusal& last_refusal() const noexcept { return refusal_; }
 
     /// The set points are 0 and were sent as 0 (the connection stopped the
@@ -634,8 +636,9 @@ private:
         return d;
     }
 
-    bool refuse(pioneer_action a, std::string_view why) noexcept {
-        refusal_ = {to_string(a), why};
+    bool refuse(pioneer_action a, std::string_view why) noexcept { return refuse(to_string(a), why); }
+    bool refuse(std::string_view what, std::string_view why) noexcept {
+        refusal_ = {what, why};
         return false;
     }
 
