@@ -172,7 +172,7 @@ TEST_CASE("aria parity: SIM_STAT and the SIMSTAT packet") {
         REQUIRE(s.size() == 1);
         CHECK(s[0].view().count() == 59);
         CHECK(to_hex(of(s[0].data())) ==
-              to_hex(hex("00 00  00 00 00 00  64 00 64 00 0a 00"
+              to_hex(hex("00 00  00 00 00 00  64 00 64 00 64 00"
                          "e8 03 00 00  30 f8 ff ff  00 00 00 00  5a 00 00 00"
                          "00 00 00 00  00 00 00 00  00 00 00 00  ff ff ff ff"
                          "00 00 00 00  00 00 00 00  00 00 00 00")));
@@ -225,7 +225,7 @@ TEST_CASE("aria parity: SIM_STAT and the SIMSTAT packet") {
         CHECK(p.th == doctest::Approx(std::numbers::pi / 2));
         CHECK(s.sim_interval_ms == 100);
         CHECK(s.real_interval_ms == 100);
-        CHECK(s.last_interval_ms == 10);  // the rig steps 10 ms at a time
+        CHECK(s.last_interval_ms == 100);
         CHECK(s.gps_quality == -1);
         CHECK_FALSE(s.georeferenced());
     }
@@ -284,6 +284,31 @@ TEST_CASE("aria parity: SIMSTAT round trip") {
     CHECK(h.true_pose().th == doctest::Approx(std::numbers::pi));
     h.th_deg = 540;
     CHECK(h.true_pose().th == doctest::Approx(std::numbers::pi));
+}
+
+TEST_CASE("aria parity: a SIMSTAT as AMRISim sent it") {
+    // AMRISim's p3dx-sh after driving about 1 m, odometry error simulated (flags bit 2).
+    const auto data = hex("00 00 04 00 00 00 64 00 64 00 69 00 2a 04 00 00 00 00 00 00 00 00 00 00"
+                          "00 00 00 00 00 00 00 00 00 00 00 00 00 00 00 00 ff ff ff ff"
+                          "be 3e 1c 02 18 0a a3 01 f4 72 00 00");
+    arcos::sim_stat s;
+    REQUIRE(arcos::decode_sim_stat(packet_of(0x62, data).view(), s));
+    CHECK(s.flags == arcos::sim_stat_flag::odometry_error);
+    CHECK(s.sim_interval_ms == 100);
+    CHECK(s.real_interval_ms == 100);
+    CHECK(s.last_interval_ms == 105);
+    CHECK(s.x_mm == 1066);
+    CHECK(s.y_mm == 0);
+    CHECK(s.th_deg == 0);
+    CHECK_FALSE(s.georeferenced());
+    CHECK(s.gps_quality == -1);
+    CHECK(s.has_odometry_error);
+    CHECK(s.odometry_error_x == 0x021c3ebe);
+    CHECK(s.odometry_error_y == 0x01a30a18);
+    CHECK(s.odometry_error_th == 0x72f4);
+    // pioneer-sim's packet has the same size and layout.
+    CHECK(arcos::encode_sim_stat(s).view().data().size() == data.size());
+    CHECK(of(arcos::encode_sim_stat(s).view().data()) == data);
 }
 
 TEST_CASE("aria parity: a malformed SIMSTAT is refused") {

@@ -44,9 +44,12 @@
 //   request for gripper packets, which ARIA would then have no handler for.)
 // - SIM_STAT (as AMRISim): 1 or bare sends one SIMSTAT (0x62, see
 //   borg/body/arcos/sim_stat.hpp) with the true pose, 2 one before every
-//   SIP, 0 stops them; other values are ignored and counted. Its
-//   intervals are the SIP cycle (simulated and real) and the length of
-//   the last step(); no GPS (quality -1), no odometry error data.
+//   SIP, 0 stops them; other values are ignored and counted. Its three
+//   loop intervals are the SIP cycle (the server runs on the time it is
+//   given, so a simulated cycle is a cycle of that time); no GPS (quality
+//   -1), no odometry error data (flags 0). (AMRISim answers a bare SIM_STAT
+//   as SIM_STAT 0, against its manual; this server sends one, as the
+//   manual and ARIA's ArCommands say.)
 // - CONFIG is answered at once with a full 0x20 packet: the limits in use,
 //   non-zero tops, the SIP cycle, the watchdog time, a gripper, and the
 //   serial number (option; "pioneer-sim"). The serial is not "SIM", nor
@@ -213,7 +216,6 @@ public:
         step_ns(to_ns(dt));
     }
     void step_ns(std::int64_t ns) noexcept {
-        if (ns > 0) last_step_ns_ = ns;
         while (ns > 0) {
             std::int64_t chunk = ns;
             if (state_ == server_state::open && next_sip_ns_ - now_ns_ < chunk) chunk = next_sip_ns_ - now_ns_;
@@ -333,7 +335,7 @@ public:
         body::arcos::sim_stat s;
         s.sim_interval_ms = ms16(cycle_ns_);
         s.real_interval_ms = ms16(cycle_ns_);
-        s.last_interval_ms = ms16(last_step_ns_);
+        s.last_interval_ms = ms16(cycle_ns_);
         s.x_mm = i32(t.x * 1000.0);
         s.y_mm = i32(t.y * 1000.0);
         s.th_deg = i32(th);
@@ -637,7 +639,6 @@ private:
     bool watchdog_expired_ = false;
     bool grip_packets_ = false;
     bool sim_stat_packets_ = false;
-    std::int64_t last_step_ns_ = 0;
     body::arcos::bumpstall_mode bumpstall_ = body::arcos::bumpstall_mode::both;
     std::size_t sonar_cursor_ = 0;
     std::uint32_t events_ = 0;

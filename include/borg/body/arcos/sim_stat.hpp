@@ -9,15 +9,17 @@
 //   else log("SIMSTAT refused: %s at data byte %zu", to_string(r.status).data(), r.at);
 //   auto pkt = arcos::encode_sim_stat(s);              // server
 //
-// SIM_STAT's argument: 1 (or none) asks for one SIMSTAT, 2 for one before
-// every SIP, 0 stops them; simulators (MobileSim, AMRISim, pioneer-sim)
-// answer it, robots ignore it.
+// SIM_STAT's argument: 1 asks for one SIMSTAT, 2 for one before every SIP,
+// 0 stops them; simulators (MobileSim, AMRISim, pioneer-sim) answer it,
+// robots ignore it. Send the integer: the manuals say a bare SIM_STAT asks
+// for one, and pioneer-sim sends one, but AMRISim reads it as 0.
 //
 // The packet's data, as AMRISim writes it (offsets after the type byte;
 // little-endian; 56 bytes, N = 59):
 //    0  two reserved bytes, 0 (empty strings in older simulators' packets)
 //    2  u32 flags: bit 1 the map is georeferenced (the GPS block is valid),
-//       bit 2 the odometry error block is valid (bit 0, "have a map" in
+//       bit 2 the odometry error block is valid (AMRISim sets it when its
+//       robot model simulates odometry error; bit 0, "have a map" in
 //       AMRISim's manual, is never set by AMRISim)
 //    6  u16 ms: simulated time of one loop, real time one loop should
 //       take, real time the last loop took
