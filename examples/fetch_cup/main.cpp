@@ -4,7 +4,7 @@
 //
 //   fetch_cup [--robot sim|tcp:HOST:PORT|serial:DEV] [--task fetch_cup|follow_me] [--duration S]
 //             [--episodes N] [--stats FILE] [--trace FILE] [--dot FILE] [--seed N]
-//             [--empty-table] [--timeout-case] [--realtime] [--world FILE]
+//             [--empty-table] [--timeout-case] [--realtime] [--world FILE] [--reconnect]
 //
 // The behaviors are behaviors.config (with config/pioneer.config). The body
 // is updated every 10 ms (the simulator steps 10 ms), the behaviors tick at
@@ -12,6 +12,16 @@
 // simulator's world with --robot sim; otherwise only from the robot's SIPs.
 // Prints one line per start, finish, failure, exception and stop, then a
 // summary. Exit status 0 when the cup reached the kitchen in every episode.
+//
+// On a robot's link (tcp:, serial:) every change of the link's status is
+// printed (`t=  12.3 s  link     sip_lost: no SIP from ... for 2.0 s: STOP,
+// VEL 0 and RVEL 0 sent`). A robot that stops answering (no SIP for 2 s)
+// or whose link closes ends the run: the behaviors are stopped, the robot
+// has been told to stop, and the demo exits with status 3 ("FAILED: the
+// link to the robot is ..."). With --reconnect the client opens the link
+// again instead (backoff 0.1 s doubling to 0.5 s), the task's exception
+// `m.isnow(robot.connected == false)` fails it while the robot is away, and
+// once the robot is back the task starts again (at most 3 times).
 #include "behaviors.hpp"
 
 #include <borg/body/body_controller.hpp>
@@ -148,14 +158,14 @@ struct fetch::follow_me_1 {
 struct fetch::goto_location_direct {
     steering s;
     bool blocked = false;
-    /// A wall ahead closer than 8 cm to the robot's body (radius 0.25 m), by the map.
+    /// A wall ahead closer than 15 cm to the robot's body (radius 0.25 m), by the map.
     template <class Ctx>
     static bool wall_ahead(Ctx& ctx) {
         const auto p = pose_of(ctx);
         if (!p) return false;
         for (const auto& wall : ctx.body().world->walls()) {
             const vec2 c = borg::sim::closest_point(wall, p->position());
-            if (borg::sim::distance(c, p->position()) < 0.33 && p->to_local(c).x > 0.05) return true;
+            if (borg::sim::distance(c, p->position()) < 0.40 && p->to_local(c).x > 0.05) return true;
         }
         return false;
     }
@@ -279,6 +289,7 @@ struct fetch::fetch_cup_1 {
 namespace {
 
 struct run_log {
+    double origin = 0;  // the clock's reading at the start of the run
     borg::trace_recorder<4096> recorder;
     std::map<std::string, std::map<std::string, int>> chosen;  // behavior -> implementation -> starts (all episodes)
     std::map<std::string, std::map<std::string, int>> chosen_now;  // in this episode
@@ -286,7 +297,8 @@ struct run_log {
 
 struct printer {
     run_log* log = nullptr;
-    void on_event(const borg::trace_event& e) {
+    void on_event(borg::trace_event e) {
+        e.at = std::max(0.0, e.at - log->origin);  // from the start of the run (a first start is stamped 0)
         log->recorder.on_event(e);
         switch (e.kind) {
             case borg::trace_event::start:
@@ -311,7 +323,7 @@ struct options {
     int episodes = 1;
     std::string stats_path, trace_path, dot_path, world_path = FETCH_CUP_WORLD;
     std::uint64_t seed = 1;
-    bool empty_table = false, timeout_case = false, realtime = false;
+    bool empty_table = false, timeout_case = false, realtime = false, reconnect = false;
 };
 
 /// The simulated Pioneer in-process: world, robot, ARCOS server, link, connection, body.
@@ -321,22 +333,22 @@ struct sim_robot {
     borg::sim::robot bot;
     borg::sim::arcos_server server;
     borg::sim::in_process sim;
-    borg::body::pioneer_connection<transport> conn;
-    borg::body::body_controller<transport> body;
-    double* t;
+    double* t;  // simulated time: the connection's clock
+    borg::body::pioneer_connection<transport, borg::body::manual_clock> conn;
+    borg::body::body_controller<transport, 1, borg::body::manual_clock> body;
     sim_robot(const borg::sim::world& w, double& clock, std::uint64_t seed)
         : bot(w, borg::sim::robot_options{.noise = {.enabled = false, .seed = seed}}),
           server(bot),
           sim(server),
-          conn(transport{sim.client()}, {.enable_motors = true}),
-          body(conn),
-          t(&clock) {}
+          t(&clock),
+          conn(transport{sim.client()}, borg::body::manual_clock{&clock}, {.enable_motors = true}),
+          body(conn) {}
     void step(double dt) {
         sim.step(dt);
         *t += dt;
     }
     bool connect() {
-        return conn.connect([this] { return *t; }, [this] { step(0.01); });
+        return conn.connect([this] { step(0.01); });
     }
 };
 
@@ -423,28 +435,38 @@ bool load_world(const options& o, borg::sim::world& w) {
 
 struct episode_result {
     bool ok = false;
+    bool link_lost = false;
     double seconds = 0;
     std::uint64_t ticks = 0;
     double distance = 0;
 };
 
-/// Ticks the executive at 10 Hz and the body every 10 ms until the root is
-/// done (or failed, or `limit` s). `step(dt)` lets dt pass, `now()` is the
-/// clock, `perceive(memory, t)` writes what perception sees.
-template <class Exec, class Update, class Step, class Now, class Perceive>
-episode_result run_episode(Exec& exec, Update&& update, Step&& step, Now&& now, Perceive&& perceive, double limit,
-                           bool run_forever) {
+/// Updates the body every 10 ms and ticks the executive after each SIP (at
+/// 10 Hz, as ARIA runs its robot loop; every 0.15 s if no SIP came), until
+/// the root is done (or failed, or `limit` s, or `link_ok()` says the robot
+/// is gone). `step(dt)` lets dt pass, `update(memory)` is the body's (it
+/// returns the SIPs decoded), `now()` is its clock, `perceive(memory, t)`
+/// writes what perception sees.
+template <class Exec, class Update, class Step, class Now, class Perceive, class LinkOk>
+episode_result run_episode(Exec& exec, Update&& update, Step&& step, Now&& now, Perceive&& perceive, LinkOk&& link_ok,
+                           double limit, bool run_forever) {
     episode_result r;
     const std::uint64_t ticks_before = exec.ticks();
     const double begin = now();
     std::optional<vec2> last;
     exec.start({});
+    double last_tick = begin - 1;
     for (;;) {
-        for (int i = 0; i != 10; ++i) {
-            step(0.01);
-            update(now(), exec.memory());
+        step(0.01);
+        const std::size_t sips = update(exec.memory());
+        if (!link_ok()) {
+            exec.stop();  // the robot is gone: stop every behavior
+            r.link_lost = true;
+            break;
         }
         const double t = now();
+        if (!((sips != 0 && t - last_tick >= 0.05) || t - last_tick >= 0.15)) continue;
+        last_tick = t;
         perceive(exec.memory(), t);
         exec.tick(t);
         const auto x = exec.memory().value(fetch::mem::pose_x);
@@ -549,17 +571,19 @@ int run_sim(const options& o, const borg::sim::world& w) {
             if (o.realtime)
                 std::this_thread::sleep_until(wall_start + std::chrono::duration<double>(t));
         };
-        auto update = [&](double now, auto& m) { r->body.update(now, m); };
-        auto now = [&] { return t; };
+        auto update = [&](auto& m) { return r->body.update(m); };
+        auto now = [&] { return r->body.now(); };
         auto perceive = [&](auto& m, double at) { perceive_sim(m, *r, w, at); };
+        auto link_ok = [] { return true; };
         const bool forever = std::is_same_v<Root, fetch::follow_me>;
         const double start_x = r->bot.true_pose().x;
-        const auto res = run_episode(exec, update, step, now, perceive, forever ? o.duration : 300.0, forever);
+        const auto res =
+            run_episode(exec, update, step, now, perceive, link_ok, forever ? o.duration : 300.0, forever);
         // let the robot stop
         r->body.pioneer(0).stop();
         for (int i = 0; i != 100; ++i) {
             r->step(0.01);
-            r->body.update(t, exec.memory());
+            r->body.update(exec.memory());
         }
         const auto& p = r->bot.true_pose();
         bool ok = false;
@@ -591,6 +615,31 @@ int run_sim(const options& o, const borg::sim::world& w) {
 
 // ---- a robot on a serial port or TCP (real, MobileSim, pioneer-sim)
 
+/// Prints the link's status and message when the status changed.
+template <class Connection>
+struct link_watch {
+    const Connection* conn;
+    const run_log* log;
+    borg::body::link_status last = borg::body::link_status::idle;
+    void operator()() {
+        const auto st = conn->status();
+        if (st == last) return;
+        last = st;
+        fmt::print("t={:6.1f} s  link     {}: {}\n", conn->now() - log->origin, borg::body::to_string(st),
+                   conn->message());
+    }
+};
+
+template <class Connection>
+void print_link_stats(const Connection& conn) {
+    const auto& d = conn.decoder_stats();
+    const auto& c = conn.stats();
+    fmt::print("link stats: {} packets, bad checksums {}, bad lengths {}, truncated {}, resyncs {} ({} junk bytes), "
+               "SIP losses {}, motor stops {}, reconnects {}\n",
+               d.packets, d.bad_checksum, d.bad_length, d.truncated, d.dropped(), d.skipped_bytes, c.sip_losses,
+               c.motor_stops, c.reconnects);
+}
+
 template <class Root, class Transport>
 int run_real(const options& o, const borg::sim::world& w, Transport link) {
     using executive = borg::executive<Root, robot_body, printer>;
@@ -598,30 +647,60 @@ int run_real(const options& o, const borg::sim::world& w, Transport link) {
     static robot_body body;
     static executive exec{body, printer{&log}, o.seed};
     load_stats(exec, o);
-    borg::body::pioneer_connection<Transport> conn{std::move(link), {.enable_motors = true}};
+    borg::body::connection_options co{.enable_motors = true};
+    co.reconnect.enabled = o.reconnect;
+    borg::body::pioneer_connection<Transport> conn{std::move(link), co};
+    log.origin = conn.now();
+    link_watch<decltype(conn)> watch{&conn, &log};
     if (!conn.connect()) {
         fmt::print(stderr, "fetch_cup: {}\n", std::string{conn.error()});
         return 1;
     }
-    borg::body::body_controller<Transport> ctl{conn};
+    watch();
+    borg::body::body_controller ctl{conn};
     body = make_body(ctl.pioneer(0), w);
-    const borg::body::steady_clock_seconds steady;
-    const double origin = steady();
-    auto clock = [&] { return steady() - origin; };
     auto step = [&](double) { std::this_thread::sleep_for(std::chrono::milliseconds(10)); };
-    auto update = [&](double now, auto& m) { ctl.update(now, m); };
-    auto now = [&] { return clock(); };
+    auto update = [&](auto& m) { return ctl.update(m); };
+    auto now = [&] { return ctl.now(); };
     auto perceive = [&](auto& m, double at) { perceive_sips(m, w, at); };
+    // Without --reconnect a robot that stopped answering, or whose link
+    // closed, ends the episode at once; with it, the task's exception
+    // (robot.connected == false) ends it and the link comes back.
+    auto link_ok = [&] {
+        watch();
+        return o.reconnect || conn.status() == borg::body::link_status::connected;
+    };
+    auto lost = [&] {
+        fmt::print("\nFAILED: the link to the robot is {}: {}\n", borg::body::to_string(conn.status()), conn.message());
+        print_link_stats(conn);
+        finish_run(exec, log, o, false);  // the stats and the trace are still written
+        return 3;
+    };
     bool all_ok = true;
     const bool forever = std::is_same_v<Root, fetch::follow_me>;
     for (int episode = 1; episode <= o.episodes; ++episode) {
         if (o.episodes > 1) fmt::print("\nepisode {}\n", episode);
         log.chosen_now.clear();
-        const auto res = run_episode(exec, update, step, now, perceive, forever ? o.duration : 300.0, forever);
+        episode_result res;
+        for (int attempt = 0;; ++attempt) {
+            res = run_episode(exec, update, step, now, perceive, link_ok, forever ? o.duration : 300.0, forever);
+            if (res.link_lost) return lost();
+            if (!o.reconnect || conn.connected() || attempt == 3) break;
+            // --reconnect: the robot went away during the task; wait for it (30 s at most) and start again.
+            const double until = ctl.now() + 30.0;
+            while (!conn.connected() && ctl.now() < until) {
+                step(0.01);
+                ctl.update(exec.memory());
+                watch();
+            }
+            if (!conn.connected()) return lost();
+            fmt::print("t={:6.1f} s  the robot is back: starting the task again\n", ctl.now() - log.origin);
+        }
         ctl.pioneer(0).stop();
         for (int i = 0; i != 50; ++i) {
             step(0.01);
-            ctl.update(clock(), exec.memory());
+            ctl.update(exec.memory());
+            watch();
         }
         const auto x = exec.memory().value(fetch::mem::pose_x);
         const auto y = exec.memory().value(fetch::mem::pose_y);
@@ -634,6 +713,8 @@ int run_real(const options& o, const borg::sim::world& w, Transport link) {
         if (!forever) print_learned(exec, log);
         all_ok = all_ok && ok;
     }
+    print_link_stats(conn);
+    conn.disconnect();
     return finish_run(exec, log, o, all_ok);
 }
 
@@ -691,7 +772,10 @@ int main(int argc, char** argv) {
     app.add_flag("--empty-table", o.empty_table, "the cup is not on the table: grabbing fails through its exception");
     app.add_flag("--timeout-case", o.timeout_case, "the simulated robot is too slow: goto_location times out");
     app.add_flag("--realtime", o.realtime, "run the simulation at wall-clock speed");
+    app.add_flag("--reconnect", o.reconnect,
+                 "on a robot's link: open the link again when it is lost, and start the task again");
     CLI11_PARSE(app, argc, argv);
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);  // one line at a time, also into a pipe
 
     if (!o.dot_path.empty()) {
         std::ifstream in(FETCH_CUP_DOT);

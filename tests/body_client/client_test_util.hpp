@@ -70,7 +70,7 @@ private:
 };
 
 using link_transport = body::in_process_link<gated_endpoint>;
-using connection = body::pioneer_connection<link_transport>;
+using connection = body::pioneer_connection<link_transport, body::manual_clock>;
 
 /// An empty world, the robot, the server, the link and a client
 /// connection over it, on simulated time (t, stepped by step()).
@@ -82,10 +82,10 @@ struct sim_rig {
     gated_endpoint gate;
     connection conn;
     command_log log;
-    double t = 100.0;  // the client's clock; any origin works
+    double t = 100.0;  // the client's clock (conn reads it); any origin works
 
     explicit sim_rig(const body::connection_options& o = {}, const sim::server_options& so = {})
-        : bot(world), server(bot, so), link(server), gate(link.client()), conn(link_transport{gate}, o) {
+        : bot(world), server(bot, so), link(server), gate(link.client()), conn(link_transport{gate}, body::manual_clock{&t}, o) {
         log.server = &server;
         server.set_observer(&command_log::observe, &log);
     }
@@ -97,7 +97,7 @@ struct sim_rig {
     }
     /// The handshake on simulated time.
     bool connect() {
-        return conn.connect([this] { return t; }, [this] { step(); });
+        return conn.connect([this] { step(); });
     }
 };
 

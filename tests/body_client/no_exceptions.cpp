@@ -21,9 +21,10 @@ int main() {
     static borg::sim::robot bot{world};
     static borg::sim::arcos_server server{bot};
     static borg::sim::in_process sim{server};
-    static borg::body::pioneer_connection robot{borg::body::in_process_link{sim.client()}, {.enable_motors = true}};
-    double t = 0;
-    if (!robot.connect([&] { return t; }, [&] { sim.step(0.01); t += 0.01; })) {
+    static double t = 0;
+    static borg::body::pioneer_connection robot{borg::body::in_process_link{sim.client()}, borg::body::manual_clock{&t},
+                                                {.enable_motors = true}};
+    if (!robot.connect([&] { sim.step(0.01); t += 0.01; })) {
         std::printf("%s\n", robot.error().data());
         return 1;
     }
@@ -32,7 +33,7 @@ int main() {
         body.pioneer(0).act(borg::body::MOVEFORWARD, 0.3);
         sim.step(0.01);
         t += 0.01;
-        body.update(t);
+        body.update();
     }
     const double x = robot.state().pose.x;
     robot.disconnect();

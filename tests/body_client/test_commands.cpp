@@ -156,7 +156,7 @@ void run(sim_rig& r, Body& b, double dt, Each&& each) {
     const int n = static_cast<int>(dt / 0.01 + 0.5);
     for (int i = 0; i != n; ++i) {
         each(i);
-        b.update(r.t);
+        b.update();
         r.step(0.01);
     }
 }
@@ -238,7 +238,7 @@ TEST_CASE("body: the SIPs stop: the set points become 0; pioneer(i) out of range
     auto& none = b.pioneer(3);
     CHECK_FALSE(none.exists());
     CHECK(none.act(MOVEFORWARD, 1.0));
-    CHECK(none.update(r.t) == 0);
+    CHECK(none.update() == 0);
     CHECK(none.status() == body::link_status::idle);
 }
 

@@ -24,7 +24,7 @@ void run(sim_rig& r, double dt) {
     const int n = static_cast<int>(dt / 0.01 + 0.5);
     for (int i = 0; i != n; ++i) {
         r.step(0.01);
-        r.conn.update(r.t);
+        r.conn.update();
     }
 }
 
@@ -69,9 +69,10 @@ struct silent_peer {
     std::size_t read(std::uint8_t*, std::size_t) { return 0; }
 };
 
+/// The handshake on simulated time: c reads t, each poll lets 10 ms pass.
 template <class Peer>
-bool connect_on_sim_time(body::pioneer_connection<body::in_process_link<Peer>>& c, double& t) {
-    return c.connect([&] { return t; }, [&] { t += 0.01; });
+bool connect_on_sim_time(body::pioneer_connection<body::in_process_link<Peer>, body::manual_clock>& c, double& t) {
+    return c.connect([&] { t += 0.01; });
 }
 
 }  // namespace
@@ -138,8 +139,8 @@ TEST_CASE("connection: a robot left open by an earlier client is closed and conn
     REQUIRE(r.server.is_open());
 
     // A second client on the same link finds SIPs where it expects the SYNC0 echo.
-    connection second{link_transport{r.gate}};
-    const bool ok = second.connect([&] { return r.t; }, [&] { r.step(); });
+    connection second{link_transport{r.gate}, body::manual_clock{&r.t}};
+    const bool ok = second.connect([&] { r.step(); });
     CHECK(ok);
     CHECK(second.stats().left_open_closes >= 1);
     CHECK(r.log.count(arcos::command::close) >= 1);
@@ -149,8 +150,8 @@ TEST_CASE("connection: a robot left open by an earlier client is closed and conn
 
 TEST_CASE("connection: a peer that never answers gives up after 5 tries of SYNC0") {
     silent_peer peer;
-    body::pioneer_connection c{body::in_process_link{peer, "silent peer"}};
     double t = 0;
+    body::pioneer_connection c{body::in_process_link{peer, "silent peer"}, body::manual_clock{&t}};
     CHECK_FALSE(connect_on_sim_time(c, t));
     CHECK(c.status() == body::link_status::failed);
     CHECK(std::string{c.error()} == "cannot connect to silent peer: no answer to SYNC0 after 5 tries");
@@ -161,9 +162,9 @@ TEST_CASE("connection: a peer that never answers gives up after 5 tries of SYNC0
 
 TEST_CASE("connection: the whole handshake is bounded by connect_timeout") {
     silent_peer peer;
-    body::pioneer_connection c{body::in_process_link{peer, "silent peer"},
-                               {.sync_timeout = 1.0, .max_tries = 100, .connect_timeout = 3.0}};
     double t = 0;
+    body::pioneer_connection c{body::in_process_link{peer, "silent peer"}, body::manual_clock{&t},
+                               {.sync_timeout = 1.0, .max_tries = 100, .connect_timeout = 3.0}};
     CHECK_FALSE(connect_on_sim_time(c, t));
     CHECK(std::string{c.error()} == "cannot connect to silent peer: the handshake did not finish within 3.0 s");
     CHECK(t == doctest::Approx(3.0).epsilon(0.01));
@@ -176,8 +177,8 @@ TEST_CASE("connection: a wrong reply starts the handshake again from SYNC0") {
     const auto e2 = scripted_peer::bytes(arcos::sync_echo(2));  // an echo of SYNC2 where SYNC1's was due
     const auto who = scripted_peer::bytes(*arcos::encode_sync2_reply("robbie", "p3dx-sh"));
     peer.replies = {e0, e2, e0, e1, who};
-    body::pioneer_connection c{body::in_process_link{peer, "scripted"}, {.request_config = false}};
     double t = 0;
+    body::pioneer_connection c{body::in_process_link{peer, "scripted"}, body::manual_clock{&t}, {.request_config = false}};
     REQUIRE(connect_on_sim_time(c, t));
     CHECK(c.stats().restarts == 1);
     CHECK(c.robot_name() == "robbie");
@@ -191,8 +192,8 @@ TEST_CASE("connection: the subclass picks the parameters; an unknown one is refu
         scripted_peer peer;
         peer.replies = {scripted_peer::bytes(arcos::sync_echo(0)), scripted_peer::bytes(arcos::sync_echo(1)),
                         scripted_peer::bytes(*arcos::encode_sync2_reply("old", "P3DX"))};
-        body::pioneer_connection c{body::in_process_link{peer, "scripted"}, {.request_config = false}};
         double t = 0;
+        body::pioneer_connection c{body::in_process_link{peer, "scripted"}, body::manual_clock{&t}, {.request_config = false}};
         REQUIRE(connect_on_sim_time(c, t));
         CHECK(c.robot_subclass() == "p3dx");  // lower-cased, as ARIA does
         CHECK(c.params() == &arcos::p3dx);
@@ -201,8 +202,8 @@ TEST_CASE("connection: the subclass picks the parameters; an unknown one is refu
         scripted_peer peer;
         peer.replies = {scripted_peer::bytes(arcos::sync_echo(0)), scripted_peer::bytes(arcos::sync_echo(1)),
                         scripted_peer::bytes(*arcos::encode_sync2_reply("artoo", "r2d2"))};
-        body::pioneer_connection c{body::in_process_link{peer, "scripted"}, {.request_config = false}};
         double t = 0;
+        body::pioneer_connection c{body::in_process_link{peer, "scripted"}, body::manual_clock{&t}, {.request_config = false}};
         CHECK_FALSE(connect_on_sim_time(c, t));
         CHECK(std::string{c.error()} ==
               "cannot connect to scripted: no parameters for robot subclass 'r2d2' (robot 'artoo', class 'Pioneer')");
@@ -212,9 +213,9 @@ TEST_CASE("connection: the subclass picks the parameters; an unknown one is refu
         scripted_peer peer;
         peer.replies = {scripted_peer::bytes(arcos::sync_echo(0)), scripted_peer::bytes(arcos::sync_echo(1)),
                         scripted_peer::bytes(*arcos::encode_sync2_reply("artoo", "r2d2"))};
-        body::pioneer_connection c{body::in_process_link{peer, "scripted"},
-                                   {.request_config = false, .fallback_params = &arcos::p3dx_sh}};
         double t = 0;
+        body::pioneer_connection c{body::in_process_link{peer, "scripted"}, body::manual_clock{&t},
+                                   {.request_config = false, .fallback_params = &arcos::p3dx_sh}};
         CHECK(connect_on_sim_time(c, t));
         CHECK(c.params() == &arcos::p3dx_sh);
     }
@@ -224,8 +225,8 @@ TEST_CASE("connection: no CONFIG reply: connected after config_timeout all the s
     scripted_peer peer;
     peer.replies = {scripted_peer::bytes(arcos::sync_echo(0)), scripted_peer::bytes(arcos::sync_echo(1)),
                     scripted_peer::bytes(*arcos::encode_sync2_reply("quiet", "p3dx-sh"))};
-    body::pioneer_connection c{body::in_process_link{peer, "scripted"}};
     double t = 0;
+    body::pioneer_connection c{body::in_process_link{peer, "scripted"}, body::manual_clock{&t}};
     REQUIRE(connect_on_sim_time(c, t));
     CHECK_FALSE(c.config().has_value());
     CHECK(t == doctest::Approx(1.0).epsilon(0.02));
@@ -247,7 +248,7 @@ TEST_CASE("connection: SIPs stop: reported, and the motors are told to stop") {
     const double lost_at = r.t;
     for (int i = 0; i != 300 && r.conn.status() == body::link_status::connected; ++i) {
         r.step(0.01);
-        r.conn.update(r.t);
+        r.conn.update();
     }
     REQUIRE(r.conn.status() == body::link_status::sip_lost);
     CHECK(r.t - lost_at == doctest::Approx(2.0).epsilon(0.1));

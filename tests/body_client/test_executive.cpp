@@ -38,14 +38,14 @@ double run_until_done(sim_rig& r, Exec& exec, Body& b, double limit) {
     exec.start({});
     for (int i = 0; i != static_cast<int>(limit / 0.01) && exec.status() == borg::status::running; ++i) {
         r.step(0.01);
-        b.update(r.t, exec.memory());
-        exec.tick(r.t);
+        b.update(exec.memory());
+        exec.tick(b.now());
     }
     const double took = r.t - start;
     b.pioneer(0).stop();  // a finished behavior leaves its last set point: stop the robot
     for (int i = 0; i != 200; ++i) {
         r.step(0.01);
-        b.update(r.t, exec.memory());
+        b.update(exec.memory());
     }
     return took;
 }

@@ -22,7 +22,7 @@ void run(sim_rig& r, double dt) {
     const int n = static_cast<int>(dt / 0.01 + 0.5);
     for (int i = 0; i != n; ++i) {
         r.step(0.01);
-        r.conn.update(r.t);
+        r.conn.update();
     }
 }
 

@@ -162,11 +162,10 @@ TEST_CASE("serial: the client drives the simulated Pioneer over a pseudo-termina
     CHECK(std::string{robot.message()} == "connected to " + s.slave + ": pioneer-sim (Pioneer p3dx-sh)");
 
     body::body_controller b{robot};
-    const body::steady_clock_seconds clock;
-    const double end = clock() + 1.5;
-    while (clock() < end) {
+    const double end = robot.now() + 1.5;
+    while (robot.now() < end) {
         b.pioneer(0).act(MOVEFORWARD, 0.4);
-        b.update(clock());
+        b.update();
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     CHECK(robot.state().sips >= 10);

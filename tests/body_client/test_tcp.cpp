@@ -71,13 +71,11 @@ using tcp_connection = body::pioneer_connection<body::tcp_client>;
 /// Runs the body for `dt` real seconds, every 10 ms, calling each(now) first.
 template <class Body, class Memory, class Each>
 void run_for(Body& b, Memory& m, double dt, Each&& each) {
-    const body::steady_clock_seconds clock;
-    const double end = clock() + dt;
-    while (clock() < end) {
-        const double now = clock();
-        each(now);
-        b.update(now, m);
-        m.set_now(now);
+    const double end = b.now() + dt;
+    while (b.now() < end) {
+        each(b.now());
+        b.update(m);
+        m.set_now(b.now());
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
 }
@@ -183,10 +181,9 @@ TEST_CASE("tcp: the robot hangs up: the link is reported closed") {
     REQUIRE(robot.connect());
     // CLOSE sent by hand: the server ends the session and hangs up.
     robot.send(arcos::command_packet(arcos::command::close, 1));
-    const body::steady_clock_seconds clock;
-    const double end = clock() + 3.0;
-    while (robot.status() == body::link_status::connected && clock() < end) {
-        robot.update(clock());
+    const double end = robot.now() + 3.0;
+    while (robot.status() == body::link_status::connected && robot.now() < end) {
+        robot.update();
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     CHECK(robot.status() == body::link_status::closed);

@@ -35,21 +35,19 @@ template <class Connection>
 double drive_one_meter(Connection& robot, double limit) {
     borg::body::body_controller body{robot};
     borg::executive<bc::drive_to_one_meter, decltype(body)> exec{body};
-    const body::steady_clock_seconds clock;
-    const double start = clock();
+    const double start = body.now();
     exec.start({});
-    while (exec.status() == borg::status::running && clock() - start < limit) {
-        const double now = clock();
+    while (exec.status() == borg::status::running && body.now() - start < limit) {
         for (int i = 0; i != 10; ++i) {  // the body's I/O every 10 ms, the behaviors every 100 ms
-            body.update(clock(), exec.memory());
+            body.update(exec.memory());
             std::this_thread::sleep_for(std::chrono::milliseconds(10));
         }
-        exec.tick(now);
+        exec.tick(body.now());
     }
-    const double took = clock() - start;
+    const double took = body.now() - start;
     body.pioneer(0).stop();
     for (int i = 0; i != 30; ++i) {
-        body.update(clock(), exec.memory());
+        body.update(exec.memory());
         std::this_thread::sleep_for(std::chrono::milliseconds(10));
     }
     CHECK(exec.status() == borg::status::finished);

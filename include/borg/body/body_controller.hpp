@@ -5,7 +5,7 @@
 //   robot.connect();
 //   borg::body::body_controller body{robot};
 //   borg::executive<my::root, decltype(body)> exec{body};
-//   for (;;) { body.update(now, exec.memory()); exec.tick(now); }
+//   for (;;) { body.update(exec.memory()); exec.tick(body.now()); }
 //
 //   // in an implementation's update(ctx):
 //   auto& pioneer = ctx.body().pioneer(0);
@@ -21,9 +21,17 @@
 // by the keep-alive, which are one-shot (MOVE, DHEAD: ask once), and why
 // one is refused: last_refusal()). Every request of every behavior during a cycle
 // is merged, the latest per channel winning, and goes out once per robot
-// cycle (100 ms) from update(), with the keep-alive the robot's watchdog
-// needs. E_STOP alone goes out at once. update() does all the I/O and never
-// blocks.
+// cycle from update(), with the keep-alive the robot's watchdog needs. The
+// cycle is paced by the robot's SIPs, as ARIA paces its own: the merged
+// commands go out in the update() after the one that decoded a new SIP (at
+// most once per half cycle), so a loop that ticks the behaviors when a SIP
+// came (`if (body.update(memory)) exec.tick(body.now());`) sends what the
+// tick asked for with the next update, and a robot that stopped answering
+// is sent nothing more until the link is declared lost, and then only
+// STOP, VEL 0 and RVEL 0. E_STOP
+// alone goes out at once. update() does all the I/O and never blocks; its
+// time is the connections' clock (body.now()), the one the executive
+// should tick on.
 #pragma once
 
 #include <array>
@@ -43,10 +51,10 @@ namespace borg::body {
 /// One Pioneer as behaviors see it: requests go into its merger; update()
 /// sends them. A unit without a connection (pioneer(i) for an i the body
 /// does not have) takes every request and does nothing.
-template <transport Transport>
+template <transport Transport, connection_clock Clock = steady_clock_seconds>
 class pioneer_unit {
 public:
-    using connection_type = pioneer_connection<Transport>;
+    using connection_type = pioneer_connection<Transport, Clock>;
 
     pioneer_unit() noexcept = default;
     explicit pioneer_unit(connection_type& c, const command_options& o = {}) noexcept : conn_(&c), commands_(o) {}
@@ -92,13 +100,15 @@ public:
     void e_stop() noexcept {
         commands_.e_stop();
         if (conn_ && conn_->session_open()) {
-            commands_.emit(last_now_, params(), [this](const arcos::packet& p) { conn_->send(p); });
+            commands_.emit(conn_->now(), params(), [this](const arcos::packet& p) { conn_->send(p); });
         }
     }
 
     // ------------------------------------------------------------ state
 
     [[nodiscard]] const pioneer_state& state() const noexcept { return conn_ ? conn_->state() : empty_state(); }
+    /// The connection's time (0 for a unit without one).
+    [[nodiscard]] seconds now() const noexcept { return conn_ ? conn_->now() : 0.0; }
     [[nodiscard]] link_status status() const noexcept { return conn_ ? conn_->status() : link_status::idle; }
     [[nodiscard]] bool connected() const noexcept { return conn_ && conn_->connected(); }
     [[nodiscard]] bool exists() const noexcept { return conn_ != nullptr; }
@@ -112,12 +122,13 @@ public:
 
     // ------------------------------------------------------------ I/O
 
-    /// The connection's update, then the merged requests if a cycle is due.
-    /// Returns the SIPs decoded.
-    std::size_t update(seconds now) noexcept {
-        last_now_ = now;
+    /// The connection's update, then the merged requests if a SIP came and
+    /// a cycle is due. Returns the SIPs decoded.
+    std::size_t update() noexcept {
         if (!conn_) return 0;
-        const std::size_t sips = conn_->update(now);
+        const std::size_t sips = conn_->update();
+        const seconds now = conn_->now();
+        last_now_ = now;
         const link_status st = conn_->status();
         if (st == link_status::sip_lost && last_status_ == link_status::connected) commands_.robot_was_stopped(now);
         if (st == link_status::connected && last_status_ != link_status::connected &&
@@ -126,10 +137,14 @@ public:
             if (const auto c = conn_->config(); c && c->sip_cycle >= 10) commands_.set_cycle(c->sip_cycle / 1000.0);
         }
         last_status_ = st;
-        if (st == link_status::connected && commands_.due(now)) {
+        // One command cycle per SIP, in the update after the one that
+        // decoded it: a loop `update(); tick();` that ticks on SIPs sends
+        // what its tick asked for at once.
+        if (st == link_status::connected && sip_pending_) {
             packets_sent_ += static_cast<std::uint64_t>(
-                commands_.emit(now, params(), [this](const arcos::packet& p) { conn_->send(p); }));
+                commands_.emit(now, params(), [this](const arcos::packet& p) { conn_->send(p); }, true));
         }
+        sip_pending_ = st == link_status::connected && sips != 0;
         return sips;
     }
 
@@ -142,26 +157,31 @@ private:
     connection_type* conn_ = nullptr;
     command_merger commands_{};
     link_status last_status_ = link_status::idle;
+    bool sip_pending_ = false;  // a SIP came in the last update: its command cycle is due
     seconds last_now_ = 0;
     std::uint64_t packets_sent_ = 0;
 };
 
-/// The body of N Pioneers on transports of one type.
-template <transport Transport, std::size_t N = 1>
+/// The body of N Pioneers on transports of one type and one clock.
+template <transport Transport, std::size_t N = 1, connection_clock Clock = steady_clock_seconds>
 class body_controller {
 public:
-    using pioneer_type = pioneer_unit<Transport>;
+    using pioneer_type = pioneer_unit<Transport, Clock>;
+    using connection_type = pioneer_connection<Transport, Clock>;
     static constexpr std::size_t size = N;
 
     template <class... C>
         requires(sizeof...(C) + 1 == N)
-    explicit body_controller(pioneer_connection<Transport>& first, C&... rest) noexcept
+    explicit body_controller(connection_type& first, C&... rest) noexcept
         : units_{pioneer_type{first}, pioneer_type{rest}...} {}
 
     template <class... C>
         requires(sizeof...(C) + 1 == N)
-    body_controller(const command_options& o, pioneer_connection<Transport>& first, C&... rest) noexcept
+    body_controller(const command_options& o, connection_type& first, C&... rest) noexcept
         : units_{pioneer_type{first, o}, pioneer_type{rest, o}...} {}
+
+    /// The time of the first Pioneer's connection: tick the executive on it.
+    [[nodiscard]] seconds now() const noexcept { return units_[0].now(); }
 
     /// The architecture's self.body.pioneer(i); an i out of range gives a
     /// unit that does nothing.
@@ -170,17 +190,26 @@ public:
 
     /// Reads and decodes what arrived, sends the merged requests when due.
     /// Never blocks. Returns the SIPs decoded (all units).
-    std::size_t update(seconds now) noexcept {
+    std::size_t update() noexcept {
         std::size_t sips = 0;
-        for (auto& u : units_) sips += u.update(now);
+        for (auto& u : units_) sips += u.update();
         return sips;
     }
-    /// update(now), then the state of pioneer(0) into memory: every key
-    /// after a SIP, robot.connected on every call.
+    /// update(), then the state of pioneer(0) into memory at now(): every
+    /// key after a SIP, robot.connected on every call.
+    template <class A, class Memory>
+    std::size_t update(A&&, Memory&) noexcept {
+        static_assert(detail::no_time_argument<A, Memory>,
+                      "borg body: body_controller::update(memory) takes no time: the connections read their own "
+                      "clock (see connection_clock.hpp); tick the executive on body.now()");
+        return 0;
+    }
+
     template <class Memory>
-    std::size_t update(seconds now, Memory& memory) noexcept {
+    std::size_t update(Memory& memory) noexcept {
         const std::size_t before_sips = units_[0].state().sips;
-        const std::size_t sips = update(now);
+        const std::size_t sips = update();
+        const seconds now = this->now();
         if (units_[0].state().sips != before_sips) {
             write_robot_state(memory, units_[0].state(), now);
         } else {
@@ -194,7 +223,7 @@ private:
     pioneer_type nowhere_{};
 };
 
-template <transport Transport>
-body_controller(pioneer_connection<Transport>&) -> body_controller<Transport, 1>;
+template <transport Transport, connection_clock Clock>
+body_controller(pioneer_connection<Transport, Clock>&) -> body_controller<Transport, 1, Clock>;
 
 }  // namespace borg::body

@@ -101,16 +101,26 @@ public:
     [[nodiscard]] std::string_view last_error() const noexcept { return error_; }
     [[nodiscard]] int fd() const noexcept { return fd_; }
 
-private:
+protected:
+    /// Closes the descriptor at once (no goodbye): what reopening drops.
     void close_now() noexcept {
         if (fd_ >= 0) ::close(fd_);
         fd_ = -1;
+    }
+    /// Takes `fd` as the open descriptor (reopened), clearing the error.
+    void adopt(int fd) noexcept {
+        close_now();
+        fd_ = fd;
+        error_.clear();
     }
     void fail(std::string_view why) noexcept {
         error_.assign(why);
         close_now();
     }
     void fail_errno() noexcept { fail(std::strerror(errno)); }
+    void fail_errno(int e) noexcept { fail(std::strerror(e)); }
+
+private:
 
     int fd_ = -1;
     text<127> description_;

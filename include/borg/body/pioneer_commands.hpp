@@ -492,9 +492,10 @@ public:
     /// Sends the merged requests if a cycle is due: calls send(packet) for
     /// each command, in the order STOP, motors, limits, motion, grip
     /// pressure, paddles, lift (E_STOP at once, first). Returns the number
-    /// of packets.
+    /// of packets. With `paced` the caller paces the cycle (a SIP came):
+    /// the cycle is due half a cycle early, and the next counts from now.
     template <class Send>
-    int emit(seconds now, const arcos::robot_params& params, Send&& send) {
+    int emit(seconds now, const arcos::robot_params& params, Send&& send, bool paced = false) {
         int n = 0;
         const auto out = [&](const arcos::packet& p) {
             send(p);
@@ -511,8 +512,9 @@ public:
             last_motion_sent_ = now;
             last_sent_ = now;
         }
-        if (now < next_cycle_) return n;
-        next_cycle_ = (next_cycle_ == never || now - next_cycle_ > opt_.cycle) ? now + opt_.cycle : next_cycle_ + opt_.cycle;
+        if (paced ? now < next_cycle_ - opt_.cycle / 2 : now < next_cycle_) return n;
+        next_cycle_ = (paced || next_cycle_ == never || now - next_cycle_ > opt_.cycle) ? now + opt_.cycle
+                                                                                       : next_cycle_ + opt_.cycle;
 
         if (stop_requested_) {
             out(arcos::cmd::stop());

@@ -6,8 +6,14 @@
 //   if (!tcp) die(tcp.error());
 //   borg::body::pioneer_connection robot{std::move(*tcp), {.enable_motors = true}};
 //   if (!robot.connect()) die(robot.error());   // "cannot connect to 127.0.0.1:8101: no answer to SYNC0 after 5 tries"
-//   for (;;) { robot.update(now()); use(robot.state().pose.x); }   // never blocks
-//   robot.disconnect();                                           // ENABLE 0, CLOSE
+//   for (;;) { robot.update(); use(robot.state().pose.x, robot.now()); }   // never blocks
+//   robot.disconnect();                                                   // ENABLE 0, CLOSE
+//
+// The connection owns its clock (connection_clock.hpp): the steady clock by
+// default, or one given to the constructor (manual_clock{&t} on simulated
+// time). connect(), update() and every timer read it; nothing takes a time
+// from outside, so a session cannot be driven on two time bases, and now()
+// gives the same time to the executive.
 //
 // The handshake, as ARIA's client does it:
 // - SYNC0, SYNC1, SYNC2 in turn, each waiting up to `sync_timeout` (1 s)
@@ -26,10 +32,8 @@
 //   packet comes or 1 s passed; then connected, and with `enable_motors`
 //   ENABLE 1.
 // - The whole handshake is bounded by `connect_timeout`.
-// Time is the caller's: update(now) and start(now) take it, connect() reads
-// a clock callable (a monotonic clock by default) and calls an idle
-// callable between polls (waiting on the transport by default; a test on
-// simulated time steps its simulator there).
+// connect() calls an idle callable between polls (waiting on the transport
+// by default; a test on simulated time steps its simulator there).
 //
 // Once connected, every SIP is decoded (arcos::decode_sip) into state(),
 // with the odometry unwrapped (arcos::odometry). No SIP for `sip_timeout`
@@ -37,6 +41,16 @@
 // to stop (STOP, VEL 0, RVEL 0) if the link still takes writes; SIPs that
 // come back make it connected again. A transport that closes makes it
 // closed. disconnect() sends ENABLE 0 and CLOSE and closes the transport.
+//
+// Reconnecting (opt-in, `reconnect.enabled`): a link that closed, a
+// handshake that failed, or SIPs lost for `reconnect.lost_timeout` (a robot
+// that rebooted) make the status `reconnecting`: after `first_delay` s the
+// transport is opened again (a reopenable_transport: tcp_client and
+// serial_port dial / open the same address again; any other is reused if
+// it is still open) and the handshake starts over, the wait doubling up to
+// `max_delay` after each failed attempt. state().connected (robot.connected
+// in memory) is false throughout; once connected, the wait starts again
+// from `first_delay`.
 //
 // Nothing allocates after construction; nothing throws.
 #pragma once
@@ -58,16 +72,18 @@
 #include "borg/body/arcos/packet.hpp"
 #include "borg/body/arcos/robot_params.hpp"
 #include "borg/body/arcos/sip.hpp"
+#include "borg/body/connection_clock.hpp"
 #include "borg/body/transport.hpp"
 #include "borg/time.hpp"
 
 namespace borg::body {
 
-/// A monotonic clock in seconds: the default clock of connect().
-struct steady_clock_seconds {
-    [[nodiscard]] seconds operator()() const noexcept {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-    }
+/// The reconnect policy (off unless `enabled`).
+struct reconnect_options {
+    bool enabled = false;
+    seconds first_delay = 0.1;   // after a loss, the first attempt this much later
+    seconds max_delay = 0.5;     // the wait doubles after each failed attempt, up to this
+    seconds lost_timeout = 5.0;  // SIPs lost this long: the session is dropped and opened again
 };
 
 struct connection_options {
@@ -83,6 +99,7 @@ struct connection_options {
     seconds sip_timeout = 2.0;       // no SIP this long: sip_lost, motors stopped
     /// The parameters for a subclass find_params does not know (nullptr: refuse the robot).
     const arcos::robot_params* fallback_params = nullptr;
+    reconnect_options reconnect{};
 };
 
 enum class link_status : std::uint8_t {
@@ -90,8 +107,9 @@ enum class link_status : std::uint8_t {
     connecting,  // handshake under way
     connected,   // SIPs flowing
     sip_lost,    // connected, but no SIP for sip_timeout; the motors were told to stop
-    failed,      // the handshake failed: error() says why
-    closed,      // disconnected, or the transport closed
+    failed,        // the handshake failed: error() says why
+    closed,        // disconnected, or the transport closed
+    reconnecting,  // lost, and opening the link again (reconnect.enabled)
 };
 
 [[nodiscard]] constexpr std::string_view to_string(link_status s) noexcept {
@@ -102,6 +120,7 @@ enum class link_status : std::uint8_t {
         case link_status::sip_lost: return "sip_lost";
         case link_status::failed: return "failed";
         case link_status::closed: return "closed";
+        case link_status::reconnecting: return "reconnecting";
     }
     return "?";
 }
@@ -131,27 +150,58 @@ struct connection_stats {
     std::uint64_t bad_sips = 0;          // SIPs too short to decode
     std::uint64_t sip_losses = 0;        // times the SIPs stopped for sip_timeout
     std::uint64_t motor_stops = 0;       // times STOP, VEL 0, RVEL 0 were sent for a loss
+    std::uint64_t reconnect_attempts = 0;  // transports reopened / handshakes started again
+    std::uint64_t reconnects = 0;          // sessions connected again after a loss
     /// Packets sent, by command number.
     std::array<std::uint32_t, 256> sent{};
     [[nodiscard]] std::uint32_t sent_of(arcos::command c) const noexcept { return sent[static_cast<std::uint8_t>(c)]; }
 };
 
-template <transport Transport>
+namespace detail {
+template <class...>
+inline constexpr bool no_time_argument = false;
+}  // namespace detail
+
+template <transport Transport, connection_clock Clock = steady_clock_seconds>
 class pioneer_connection {
 public:
     static constexpr std::size_t output_capacity = 4096;
+    using transport_type = Transport;
+    using clock_type = Clock;
 
+    /// A connection on a default-constructed Clock (the steady clock by default).
     explicit pioneer_connection(Transport t, const connection_options& o = {}) noexcept
-        : transport_(std::move(t)), opt_(o) {
+        requires std::default_initializable<Clock>
+        : pioneer_connection(std::move(t), Clock{}, o) {}
+    /// A connection on `clock`: every time of the session is read from it.
+    pioneer_connection(Transport t, Clock clock, const connection_options& o = {}) noexcept
+        : transport_(std::move(t)), clock_(std::move(clock)), opt_(o) {
         describe_.assign(transport_.describe());
     }
     pioneer_connection(const pioneer_connection&) = delete;
     pioneer_connection& operator=(const pioneer_connection&) = delete;
 
+    /// The connection's time: what its timers and state().last_sip_at are
+    /// on; tick the executive with it.
+    [[nodiscard]] seconds now() const noexcept { return clock_(); }
+    [[nodiscard]] const Clock& clock() const noexcept { return clock_; }
+
     // ------------------------------------------------------------ connecting
 
-    /// Starts the handshake at `now` (non-blocking; update() carries it on).
-    void start(seconds now) noexcept {
+    /// Starts the handshake now (non-blocking; update() carries it on).
+    void start() noexcept { start_at(clock_()); }
+
+    template <class... A>
+    void start(A&&...) noexcept {
+        static_assert(detail::no_time_argument<A...>,
+                      "borg body: pioneer_connection::start() takes no time: the connection reads its own clock "
+                      "(the one given to its constructor; see connection_clock.hpp)");
+    }
+
+private:
+    void start_at(seconds now) noexcept {
+        now_ = now;
+        closed_by_us_ = false;
         status_ = link_status::connecting;
         error_.clear();
         message_.format("connecting to %s", describe_.c_str());
@@ -170,15 +220,17 @@ public:
         send_sync(0, now);
     }
 
-    /// The whole handshake, blocking but bounded (connect_timeout): reads
-    /// `clock()` for the time and calls `idle()` between polls. True once connected.
-    template <class Clock, class Idle>
-    bool connect(Clock&& clock, Idle&& idle) {
-        start(clock());
+public:
+    /// The whole handshake, blocking but bounded (connect_timeout): calls
+    /// `idle()` between polls. True once connected.
+    template <class Idle>
+        requires std::invocable<Idle&>
+    bool connect(Idle&& idle) {
+        start();
         std::uint64_t spins = 0;
         while (status_ == link_status::connecting) {
             idle();
-            update(clock());
+            update();
             if (++spins > 100'000'000) {
                 fail("the clock did not advance");
                 break;
@@ -186,18 +238,39 @@ public:
         }
         return status_ == link_status::connected;
     }
-    /// connect() on `clock`, waiting on the transport between polls.
-    template <class Clock = steady_clock_seconds>
-    bool connect(Clock&& clock = {}) {
-        return connect(clock, [this] { wait_a_little(); });
+    /// connect(), waiting on the transport between polls.
+    bool connect() {
+        return connect([this] { wait_a_little(); });
+    }
+
+    template <class A, class B, class... More>
+    bool connect(A&&, B&&, More&&...) {
+        static_assert(detail::no_time_argument<A, B, More...>,
+                      "borg body: pioneer_connection::connect() takes no clock: the connection reads its own (give "
+                      "it to the constructor: pioneer_connection{transport, clock, options}); connect(idle) takes "
+                      "only the callable run between polls");
+        return false;
     }
 
     // ------------------------------------------------------------ running
 
     /// Sends what is queued, reads and decodes what arrived, runs the
-    /// handshake's and the SIP watch's timers. Never blocks. Returns the
-    /// number of SIPs decoded.
-    std::size_t update(seconds now) noexcept {
+    /// handshake's, the SIP watch's and the reconnect policy's timers, all
+    /// at now(). Never blocks. Returns the number of SIPs decoded.
+    std::size_t update() noexcept { return update_at(clock_()); }
+
+    template <class... A>
+        requires(sizeof...(A) > 0)
+    std::size_t update(A&&...) noexcept {
+        static_assert(detail::no_time_argument<A...>,
+                      "borg body: pioneer_connection::update() takes no time: the connection reads its own clock "
+                      "(the one given to its constructor; see connection_clock.hpp), so it cannot be driven on "
+                      "two time bases; use now() for the executive's tick");
+        return 0;
+    }
+
+private:
+    std::size_t update_at(seconds now) noexcept {
         new_sips_ = 0;
         now_ = now;
         flush();
@@ -210,10 +283,13 @@ public:
         decoder_.poll(now, [this](arcos::packet_view p) { on_packet(p); });
         if (!transport_.is_open()) on_transport_closed();
         timers(now);
+        if (opt_.reconnect.enabled) reconnect_timers(now);
         flush();
         state_.connected = status_ == link_status::connected;
         return new_sips_;
     }
+
+public:
 
     /// Queues a packet for the robot and sends what the link takes now.
     /// False if the link is closed or the output buffer is full.
@@ -260,6 +336,7 @@ public:
             message_.format("disconnected from %s", describe_.c_str());
             status_ = link_status::closed;
         }
+        closed_by_us_ = true;
         phase_ = handshake_phase::none;
         state_.connected = false;
     }
@@ -278,6 +355,11 @@ public:
     /// The latest thing worth telling a person (connected, SIPs lost, resumed, link closed, ...).
     [[nodiscard]] std::string_view message() const noexcept { return message_; }
     [[nodiscard]] const pioneer_state& state() const noexcept { return state_; }
+    /// Whether the link is down for good: closed (not by disconnect()) or
+    /// failed, with no reconnect policy to bring it back.
+    [[nodiscard]] bool lost() const noexcept {
+        return !closed_by_us_ && (status_ == link_status::closed || status_ == link_status::failed);
+    }
     /// The robot's parameters, picked by its subclass (nullptr before SYNC2).
     [[nodiscard]] const arcos::robot_params* params() const noexcept { return params_; }
     [[nodiscard]] std::string_view robot_name() const noexcept { return name_; }
@@ -431,8 +513,17 @@ private:
         phase_ = handshake_phase::done;
         status_ = link_status::connected;
         connected_at_ = now_;
-        message_.format("connected to %s: %s (%s %s)", describe_.c_str(), name_.c_str(), class_.c_str(),
-                        subclass_.c_str());
+        if (reconnect_episode_) {
+            ++stats_.reconnects;
+            message_.format("connected to %s again after %u attempt%s: %s (%s %s)", describe_.c_str(),
+                            reconnect_tries_, reconnect_tries_ == 1 ? "" : "s", name_.c_str(), class_.c_str(),
+                            subclass_.c_str());
+            reconnect_episode_ = false;
+            reconnect_tries_ = 0;
+        } else {
+            message_.format("connected to %s: %s (%s %s)", describe_.c_str(), name_.c_str(), class_.c_str(),
+                            subclass_.c_str());
+        }
         if (opt_.enable_motors) send(arcos::cmd::enable(true));
     }
 
@@ -517,6 +608,7 @@ private:
             const seconds since = state_.last_sip_at > connected_at_ ? state_.last_sip_at : connected_at_;
             if (now - since > opt_.sip_timeout) {
                 status_ = link_status::sip_lost;
+                lost_since_ = now;
                 ++stats_.sip_losses;
                 const bool writable = transport_.is_open();
                 if (writable) {
@@ -529,7 +621,81 @@ private:
         }
     }
 
+    // ------------------------------------------------------------ reconnecting
+
+    void reconnect_timers(seconds now) noexcept {
+        switch (status_) {
+            case link_status::closed:
+            case link_status::failed:
+                if (!closed_by_us_) begin_reconnect(now, message_.c_str());
+                return;
+            case link_status::sip_lost:
+                if (now - lost_since_ >= opt_.reconnect.lost_timeout) {
+                    text<200> why;
+                    why.format("no SIP from %s for %.1f s", describe_.c_str(), now - state_.last_sip_at);
+                    begin_reconnect(now, why.c_str());
+                }
+                return;
+            case link_status::reconnecting:
+                if (now >= next_attempt_at_) attempt(now);
+                return;
+            default: return;
+        }
+    }
+
+    /// Waits before the next attempt: first_delay at the start of an
+    /// episode, twice the last wait (up to max_delay) after a failed one.
+    void begin_reconnect(seconds now, const char* why) noexcept {
+        const auto& r = opt_.reconnect;
+        if (!reconnect_episode_) {
+            reconnect_episode_ = true;
+            reconnect_tries_ = 0;
+            reconnect_delay_ = r.first_delay;
+        } else {
+            reconnect_delay_ = reconnect_delay_ * 2 < r.max_delay ? reconnect_delay_ * 2 : r.max_delay;
+        }
+        text<255> m;
+        m.format("%s; reconnecting in %.1f s", why, reconnect_delay_);
+        message_ = m.view();
+        status_ = link_status::reconnecting;
+        phase_ = handshake_phase::none;
+        state_.connected = false;
+        next_attempt_at_ = now + reconnect_delay_;
+        dialing_ = false;
+    }
+
+    void attempt(seconds now) noexcept {
+        if (!dialing_) {
+            ++reconnect_tries_;
+            ++stats_.reconnect_attempts;
+        }
+        if constexpr (reopenable_transport<Transport>) {
+            const reopen_result r = transport_.reopen();
+            out_head_ = out_size_ = 0;
+            if (r == reopen_result::in_progress) {
+                dialing_ = true;
+                return;  // polled again at the next update
+            }
+            dialing_ = false;
+            if (r == reopen_result::failed) {
+                text<200> why;
+                why.format("cannot reopen %s (attempt %u: %s)", describe_.c_str(), reconnect_tries_,
+                           str(transport_.last_error()));
+                begin_reconnect(now, why.c_str());
+                return;
+            }
+        } else if (!transport_.is_open()) {
+            text<200> why;
+            why.format("the link to %s is closed and this transport cannot be opened again", describe_.c_str());
+            begin_reconnect(now, why.c_str());
+            return;
+        }
+        out_head_ = out_size_ = 0;
+        start_at(now);
+    }
+
     Transport transport_;
+    Clock clock_;
     connection_options opt_;
     text<127> describe_;
     link_status status_ = link_status::idle;
@@ -543,6 +709,13 @@ private:
     seconds connected_at_ = 0;
     int tries_ = 0;
     int restarts_ = 0;
+    bool closed_by_us_ = false;  // disconnect(): no reconnecting
+    bool reconnect_episode_ = false;
+    bool dialing_ = false;       // a reopen under way
+    unsigned reconnect_tries_ = 0;
+    seconds reconnect_delay_ = 0;
+    seconds next_attempt_at_ = 0;
+    seconds lost_since_ = 0;
     std::size_t new_sips_ = 0;
 
     text<63> name_;

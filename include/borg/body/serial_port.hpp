@@ -108,6 +108,20 @@ public:
 
     [[nodiscard]] int baud() const noexcept { return baud_; }
 
+    /// Closes the port (if open) and opens the same path at the same rate
+    /// again (a USB adapter plugged back in): open or failed, at once.
+    reopen_result reopen() noexcept {
+        const text<max_path> path{describe()};
+        close_now();
+        auto again = open(path.view(), baud_);
+        if (!again) {
+            fail(again.error().view());
+            return reopen_result::failed;
+        }
+        *this = std::move(*again);
+        return reopen_result::open;
+    }
+
 private:
     serial_port(int fd, std::string_view path, int baud) noexcept : fd_transport(fd, path), baud_(baud) {}
 
@@ -115,5 +129,6 @@ private:
 };
 
 static_assert(waitable_transport<serial_port>);
+static_assert(reopenable_transport<serial_port>);
 
 }  // namespace borg::body

@@ -7,7 +7,9 @@
 // The connect waits at most `timeout` seconds; the socket then has
 // TCP_NODELAY (ARCOS packets are small and the robot cycle is 100 ms) and
 // never blocks. close() sends what is queued, tells the peer (shutdown),
-// waits briefly for it to hang up, and closes.
+// waits briefly for it to hang up, and closes. reopen() dials the address
+// the first connect reached again, without blocking (a connection's
+// reconnect policy calls it until it says open).
 #pragma once
 
 #include <netdb.h>
@@ -96,6 +98,8 @@ public:
         int last_errno = ECONNREFUSED;
         bool timed_out = false;
         int fd = -1;
+        sockaddr_storage reached{};
+        socklen_t reached_size = 0;
         for (addrinfo* a = found; a && fd < 0; a = a->ai_next) {
             const int s = ::socket(a->ai_family, a->ai_socktype | SOCK_CLOEXEC | SOCK_NONBLOCK, a->ai_protocol);
             if (s < 0) {
@@ -133,6 +137,10 @@ public:
             }
             if (rc == 0) {
                 fd = s;
+                if (a->ai_addrlen <= sizeof reached) {
+                    std::memcpy(&reached, a->ai_addr, a->ai_addrlen);
+                    reached_size = a->ai_addrlen;
+                }
             } else {
                 ::close(s);
             }
@@ -147,14 +155,89 @@ public:
             }
             return open_result<tcp_client>{err};
         }
-        const int one = 1;
-        ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
-        return open_result<tcp_client>{tcp_client{fd, where}};
+        no_delay(fd);
+        return open_result<tcp_client>{tcp_client{fd, where, reached, reached_size}};
+    }
+
+    tcp_client(tcp_client&& o) noexcept
+        : fd_transport(std::move(o)), address_(o.address_), address_size_(o.address_size_), dialing_(o.dialing_) {
+        o.dialing_ = -1;
+    }
+    tcp_client& operator=(tcp_client&& o) noexcept {
+        if (this != &o) {
+            stop_dialing();
+            fd_transport::operator=(std::move(o));
+            address_ = o.address_;
+            address_size_ = o.address_size_;
+            dialing_ = o.dialing_;
+            o.dialing_ = -1;
+        }
+        return *this;
+    }
+    ~tcp_client() { stop_dialing(); }
+
+    /// Drops the connection (if any) and dials the same address again,
+    /// without blocking: in_progress until the peer answers.
+    reopen_result reopen() noexcept {
+        if (address_size_ == 0) {
+            fail("no address to dial again");
+            return reopen_result::failed;
+        }
+        if (dialing_ < 0) {
+            close_now();
+            const int s = ::socket(address_.ss_family, SOCK_STREAM | SOCK_CLOEXEC | SOCK_NONBLOCK, 0);
+            if (s < 0) {
+                fail_errno();
+                return reopen_result::failed;
+            }
+            if (::connect(s, reinterpret_cast<const sockaddr*>(&address_), address_size_) == 0) return opened(s);
+            if (errno != EINPROGRESS && errno != EINTR) {
+                const int e = errno;
+                ::close(s);
+                fail_errno(e);
+                return reopen_result::failed;
+            }
+            dialing_ = s;
+        }
+        pollfd p{dialing_, POLLOUT, 0};
+        if (::poll(&p, 1, 0) <= 0) return reopen_result::in_progress;
+        int so_error = 0;
+        socklen_t len = sizeof so_error;
+        ::getsockopt(dialing_, SOL_SOCKET, SO_ERROR, &so_error, &len);
+        const int s = dialing_;
+        dialing_ = -1;
+        if (so_error != 0) {
+            ::close(s);
+            fail_errno(so_error);
+            return reopen_result::failed;
+        }
+        return opened(s);
     }
 
 private:
-    tcp_client(int fd, std::string_view where) noexcept : fd_transport(fd, where) {}
+    tcp_client(int fd, std::string_view where, const sockaddr_storage& a, socklen_t n) noexcept
+        : fd_transport(fd, where), address_(a), address_size_(n) {}
+
+    static void no_delay(int fd) noexcept {
+        const int one = 1;
+        ::setsockopt(fd, IPPROTO_TCP, TCP_NODELAY, &one, sizeof one);
+    }
+    reopen_result opened(int fd) noexcept {
+        no_delay(fd);
+        adopt(fd);
+        return reopen_result::open;
+    }
+    void stop_dialing() noexcept {
+        if (dialing_ >= 0) ::close(dialing_);
+        dialing_ = -1;
+    }
+
+    sockaddr_storage address_{};
+    socklen_t address_size_ = 0;
+    int dialing_ = -1;  // a connect under way
 };
+
+static_assert(reopenable_transport<tcp_client>);
 
 static_assert(waitable_transport<tcp_client>);
 

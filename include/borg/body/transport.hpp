@@ -15,7 +15,11 @@
 //   bool is_open() const;                                       // false once closed or the peer left
 //   std::string_view last_error() const;                        // why it is no longer open ("" if it is)
 // and may offer `bool wait_readable(seconds)` (bytes arrived within the
-// time), which a blocking connect uses instead of sleeping.
+// time), which a blocking connect uses instead of sleeping, and
+//   reopen_result reopen();                                     // never blocks: dial / open again
+// (tcp_client, serial_port), which a connection's reconnect policy uses: a
+// call drops what is open, starts opening the same address again and says
+// whether it is open; while it says in_progress, call it again later.
 //
 // Nothing here allocates or throws; texts are fixed-capacity.
 #pragma once
@@ -96,6 +100,19 @@ concept transport = requires(T& t, const T& ct, std::uint8_t* out, const std::ui
 template <class T>
 concept waitable_transport = transport<T> && requires(T& t, seconds s) {
     { t.wait_readable(s) } -> std::same_as<bool>;
+};
+
+/// Where reopening a transport is.
+enum class reopen_result : std::uint8_t {
+    open,         // open again
+    in_progress,  // under way: call reopen() again
+    failed,       // this attempt failed: last_error() says why; a later call tries again
+};
+
+/// A transport that can be opened again on the same address (see the top of this file).
+template <class T>
+concept reopenable_transport = transport<T> && requires(T& t) {
+    { t.reopen() } -> std::same_as<reopen_result>;
 };
 
 /// An opened T, or why it could not be opened.
