@@ -19,10 +19,12 @@
 // robot's port.) The session is an fd_session (fd_session.hpp) with the
 // same timeouts as over TCP; CLOSE keeps the port open, so the handshake
 // timeout starts again there. A client dropped by a timeout cannot be
-// made to close its end: the server closes the pty instead (the client
-// reads EIO) and serves a new one behind the same symlink, saying so
-// ("serving on pty /dev/pts/M (PATH)"). Between sessions the server
-// checks for a client every 20 ms.
+// made to close its end: the server points the symlink at a new pty,
+// saying so ("serving on pty /dev/pts/M (PATH)"), and then closes the old
+// one (its client reads EIO). Between sessions the server checks for a
+// client every 20 ms, so a client that closes and another that opens
+// within that time share one session (borg's and ARIA's clients send
+// CLOSE before they close, which leaves it fresh).
 //
 // Like tcp_server.hpp this is the POSIX side of the simulator: it throws
 // nothing; it allocates (the paths, the log callback).
@@ -251,12 +253,16 @@ private:
         master_ = -1;
     }
 
-    /// After a drop: a new pty behind the same symlink (the old client reads EIO).
+    /// After a drop: a new pty behind the same symlink, then the old one
+    /// closed (its client reads EIO, and PATH already leads to the new one).
     void replace() {
-        close_master();
+        const int old = master_;
+        master_ = -1;
         ++replacements_;
         std::string error;
-        if (!open_pty(error) || !link_path(error)) {
+        const bool ok = open_pty(error) && link_path(error);
+        if (old >= 0) ::close(old);
+        if (!ok) {
             session_.sayf("cannot serve a new pty after the drop: %s; stopping", error.c_str());
             close_master();
             return;
