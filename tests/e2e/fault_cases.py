@@ -77,6 +77,8 @@ STATS_RE = re.compile(r"link stats:")
 SIM_LINE_RE = re.compile(r"^\[\s*(-?[\d.]+)\]\s+(.*)$")
 LISTENING_RE = re.compile(r"listening on (\S+):(\d+)")
 SIP_RE = re.compile(r"->\s*SIP\b")
+# What the simulator says of a session that went wrong (its watchdog, its timeouts, a lost socket).
+SIM_FAULT_RE = re.compile(r"watchdog: no packet|client dropped|connection lost|output queue full|resumed after")
 COMMAND_RE = re.compile(r"<-\s*([A-Z][A-Z0-9_]*)(?:\s+(-?\d+))?")
 
 
@@ -407,7 +409,7 @@ class Run:
         texts = [l.text for l in self.journal.of(name, "o")]
         check(any("session open" in t for t in texts), f"{name} never said 'session open'")
         check(any("client sent CLOSE" in t for t in texts), f"{name} never said 'client sent CLOSE' (no clean goodbye)")
-        bad = [t for t in texts if "watchdog" in t or "connection lost" in t]
+        bad = [t for t in texts if SIM_FAULT_RE.search(t)]
         check(not bad, f"{name} saw a fault in a clean run: {bad[0] if bad else ''}")
         self.measure(f"{name}: session open and closed by the client's CLOSE")
 
