@@ -26,6 +26,7 @@ borg_add_doctest(test_body_client_io
   SOURCES
     test_tcp.cpp
     test_tcp_executive.cpp
+    test_reconnect.cpp
     test_serial.cpp
   LABELS body
   LIBRARIES Threads::Threads)
