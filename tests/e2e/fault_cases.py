@@ -554,7 +554,8 @@ def case_kill(run):
 
 
 def case_noise(run, flag, fraction):
-    sim, robot, _ = run.start_sim(extra=[flag, str(fraction), "--noise-seed", "7"])
+    seed = [] if run.args.noise_seed is None else ["--noise-seed", str(run.args.noise_seed)]
+    sim, robot, _ = run.start_sim(extra=[flag, str(fraction), *seed, "--log-commands"])  # in the log, for a failure
     client = run.start_client(robot)
     run.require_done(client, TASK_LIMIT)
     stats = run.link_stats()
@@ -653,6 +654,8 @@ def main():
     ap.add_argument("--world", required=True)
     ap.add_argument("--logs", default="")
     ap.add_argument("--limit", type=float, default=200.0, help="the whole case, seconds")
+    ap.add_argument("--noise-seed", type=int, default=None,
+                    help="pioneer-sim's --noise-seed in the noise cases (default: pioneer-sim's own)")
     ap.add_argument("case", choices=sorted(CASES))
     ap.add_argument("transport", choices=("tcp", "pty"))
     args = ap.parse_args()
