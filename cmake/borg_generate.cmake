@@ -69,3 +69,60 @@ function(borg_generate)
   target_include_directories(${ARG_TARGET} PRIVATE "${outdir}")
   target_link_libraries(${ARG_TARGET} PRIVATE borg::borg)
 endfunction()
+
+# borg_pioneer_config(<prefix> <out-var>)
+#
+# The keys of one Pioneer among several: writes, at configure time, a copy of
+# the Pioneer body's [memory] fragment (${BORG_PIONEER_CONFIG}, that is
+# config/pioneer.config) with <prefix> before every key name, and sets
+# <out-var> to its path, to pass to borg_generate beside your config:
+#
+#   borg_pioneer_config(left. LEFT_CONFIG)      # left.robot.x, ... (C++ mem::left_robot_x)
+#   borg_pioneer_config(right. RIGHT_CONFIG)
+#   borg_generate(TARGET app CONFIG behaviors.config ${LEFT_CONFIG} ${RIGHT_CONFIG})
+#
+# The body writes them when its Pioneers have the same prefixes in C++
+# (borg::body::robot_keys<"left.", "right.">, include/borg/body/robot_keys.hpp).
+# <prefix> is one or more names each followed by '.'. The copy is
+# ${CMAKE_CURRENT_BINARY_DIR}/borg_pioneer/<prefix>pioneer.config, rewritten
+# only when its text changes; CMake configures again when the fragment does.
+function(borg_pioneer_config prefix out_var)
+  if(ARGC GREATER 2)
+    message(FATAL_ERROR "borg_pioneer_config: unknown arguments: ${ARGN}; it takes <prefix> <out-var>")
+  endif()
+  if(NOT prefix MATCHES "^([A-Za-z_][A-Za-z0-9_]*\\.)+$")
+    message(FATAL_ERROR "borg_pioneer_config: the key prefix '${prefix}' is not one or more names each "
+                        "followed by '.' (e.g. 'left.', which makes left.robot.x)")
+  endif()
+  if(NOT BORG_PIONEER_CONFIG OR NOT EXISTS "${BORG_PIONEER_CONFIG}")
+    message(FATAL_ERROR "borg_pioneer_config: BORG_PIONEER_CONFIG, the Pioneer's [memory] fragment "
+                        "(config/pioneer.config), is not set or does not exist: '${BORG_PIONEER_CONFIG}'")
+  endif()
+  file(READ "${BORG_PIONEER_CONFIG}" text)
+  # Every line is blank, a comment, the [memory] table or a quoted key:
+  # anything else would keep its name unprefixed and clash with the next copy.
+  string(REGEX MATCH "(^|\n)[ \t]*[^\n \t#\"[][^\n]*" unquoted "${text}")
+  if(unquoted)
+    string(STRIP "${unquoted}" unquoted)
+    message(FATAL_ERROR "borg_pioneer_config: ${BORG_PIONEER_CONFIG}: a line that is not a quoted key "
+                        "(\"robot.x\" = ...), a comment or [memory]: '${unquoted}'")
+  endif()
+  string(REGEX MATCHALL "\n[ \t]*\"" keys "\n${text}")
+  list(LENGTH keys count)
+  if(count EQUAL 0)
+    message(FATAL_ERROR "borg_pioneer_config: ${BORG_PIONEER_CONFIG} declares no key")
+  endif()
+  string(REGEX REPLACE "\n([ \t]*)\"" "\n\\1\"${prefix}" prefixed "\n${text}")
+  string(SUBSTRING "${prefixed}" 1 -1 prefixed)
+  set(prefixed "# ${BORG_PIONEER_CONFIG} with every key after '${prefix}' (borg_pioneer_config): do not edit.\n${prefixed}")
+  set(out "${CMAKE_CURRENT_BINARY_DIR}/borg_pioneer/${prefix}pioneer.config")
+  set(old "")
+  if(EXISTS "${out}")
+    file(READ "${out}" old)
+  endif()
+  if(NOT old STREQUAL prefixed)
+    file(WRITE "${out}" "${prefixed}")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${BORG_PIONEER_CONFIG}")
+  set(${out_var} "${out}" PARENT_SCOPE)
+endfunction()

@@ -40,3 +40,25 @@ target_link_libraries(test_body_client_no_exceptions PRIVATE borg::borg)
 target_compile_options(test_body_client_no_exceptions PRIVATE ${BORG_WARNINGS} -fno-exceptions -fno-rtti)
 add_test(NAME test_body_client_no_exceptions COMMAND test_body_client_no_exceptions)
 set_tests_properties(test_body_client_no_exceptions PROPERTIES LABELS body TIMEOUT 30)
+
+# Two Pioneers from one executive, each writing its state under its own key
+# prefix (robot_keys<"left.", "right.">; the config with two prefixed copies
+# of config/pioneer.config, borg_pioneer_config): in-process on one simulated
+# clock, and against two pioneer-sim processes over TCP (when pioneer-sim is
+# built; the test starts both on free ports and kills both on every path).
+borg_pioneer_config(left. BORG_TEST_LEFT_CONFIG)
+borg_pioneer_config(right. BORG_TEST_RIGHT_CONFIG)
+borg_add_doctest(test_two_robots SOURCES test_two_robots.cpp LABELS body)
+borg_generate(TARGET test_two_robots CONFIG two_robots.config ${BORG_TEST_LEFT_CONFIG} ${BORG_TEST_RIGHT_CONFIG}
+              NAMESPACE two)
+target_include_directories(test_two_robots PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+set_tests_properties(test_two_robots PROPERTIES TIMEOUT 60)
+if(TARGET pioneer-sim)
+  borg_add_doctest(test_two_robots_tcp SOURCES test_two_robots_tcp.cpp LABELS body)
+  borg_generate(TARGET test_two_robots_tcp CONFIG two_robots.config ${BORG_TEST_LEFT_CONFIG} ${BORG_TEST_RIGHT_CONFIG}
+                NAMESPACE two)
+  target_include_directories(test_two_robots_tcp PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(test_two_robots_tcp PRIVATE "BORG_TEST_PIONEER_SIM=\"$<TARGET_FILE:pioneer-sim>\"")
+  add_dependencies(test_two_robots_tcp pioneer-sim)
+  set_tests_properties(test_two_robots_tcp PROPERTIES TIMEOUT 60)
+endif()

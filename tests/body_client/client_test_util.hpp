@@ -89,6 +89,14 @@ struct sim_rig {
         log.server = &server;
         server.set_observer(&command_log::observe, &log);
     }
+    /// A rig whose connection reads `clock` (several rigs on one clock):
+    /// step() and connect() advance the rig's own t, which this one does
+    /// not read, so step each rig's link and advance `clock` yourself.
+    explicit sim_rig(double& clock, const body::connection_options& o = {}, const sim::server_options& so = {})
+        : bot(world), server(bot, so), link(server), gate(link.client()), conn(link_transport{gate}, body::manual_clock{&clock}, o) {
+        log.server = &server;
+        server.set_observer(&command_log::observe, &log);
+    }
 
     /// dt of simulated time for both sides.
     void step(double dt = 0.01) {

@@ -32,16 +32,36 @@
 // alone goes out at once. update() does all the I/O and never blocks; its
 // time is the connections' clock (body.now()), the one the executive
 // should tick on.
+//
+// Several Pioneers: one connection each, and a key prefix each for their
+// state in memory (robot_keys.hpp; the config declares each robot's keys
+// with borg_pioneer_config(<prefix> <var>) in CMake):
+//
+//   borg::body::body_controller body{borg::body::robot_keys<"left.", "right.">{}, left_conn, right_conn};
+//   body.update(exec.memory());   // left.robot.x ... from pioneer(0), right.robot.x ... from pioneer(1)
+//   ctx.body().pioneer(1).act(TURNLEFT, 0.5);   // only pioneer(1)'s merger, sent only to it
+//
+// Each unit merges its own requests and sends them on its own connection
+// when its own SIP cycle is due. All connections of one body are of one
+// transport type and one clock type, and their clocks must read one time
+// base (the steady clock, or one simulated time): now() is pioneer(0)'s
+// clock, and every unit's state is stamped with it. A body of one Pioneer
+// writes the plain keys (robot.x ...); a body of several without
+// robot_keys may update() but update(memory) is a build error, since they
+// cannot all write the same keys.
 #pragma once
 
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <tuple>
+#include <utility>
 
 #include "borg/body/arcos/commands.hpp"
 #include "borg/body/arcos/robot_params.hpp"
 #include "borg/body/pioneer_commands.hpp"
 #include "borg/body/pioneer_connection.hpp"
+#include "borg/body/robot_keys.hpp"
 #include "borg/body/robot_memory.hpp"
 #include "borg/body/transport.hpp"
 #include "borg/time.hpp"
@@ -162,12 +182,21 @@ private:
     std::uint64_t packets_sent_ = 0;
 };
 
-/// The body of N Pioneers on transports of one type and one clock.
-template <transport Transport, std::size_t N = 1, connection_clock Clock = steady_clock_seconds>
+/// The body of N Pioneers on transports of one type and one clock; Keys
+/// (robot_keys<"left.", "right.">) is the key prefix of each one's state in
+/// memory, robot_keys<> the plain keys of a one-Pioneer body.
+template <transport Transport, std::size_t N = 1, connection_clock Clock = steady_clock_seconds,
+          class Keys = robot_keys<>>
 class body_controller {
+    static_assert(is_robot_keys_v<Keys>, "borg body: body_controller's Keys is borg::body::robot_keys<\"prefix.\", ...>");
+    static_assert(Keys::size == 0 || Keys::size == N,
+                  "borg body: robot_keys<...> takes one key prefix per connection of the body");
+    static_assert(distinct_prefixes(Keys{}), "borg body: two Pioneers of one body have the same key prefix");
+
 public:
     using pioneer_type = pioneer_unit<Transport, Clock>;
     using connection_type = pioneer_connection<Transport, Clock>;
+    using keys_type = Keys;
     static constexpr std::size_t size = N;
 
     template <class... C>
@@ -180,7 +209,20 @@ public:
     body_controller(const command_options& o, connection_type& first, C&... rest) noexcept
         : units_{pioneer_type{first, o}, pioneer_type{rest, o}...} {}
 
-    /// The time of the first Pioneer's connection: tick the executive on it.
+    /// The same, with the key prefix of each Pioneer's state:
+    /// body_controller body{robot_keys<"left.", "right.">{}, left_conn, right_conn}.
+    template <class... C>
+        requires(sizeof...(C) + 1 == N)
+    body_controller(Keys, connection_type& first, C&... rest) noexcept
+        : units_{pioneer_type{first}, pioneer_type{rest}...} {}
+
+    template <class... C>
+        requires(sizeof...(C) + 1 == N)
+    body_controller(Keys, const command_options& o, connection_type& first, C&... rest) noexcept
+        : units_{pioneer_type{first, o}, pioneer_type{rest, o}...} {}
+
+    /// The time of the first Pioneer's connection: tick the executive on it
+    /// (the other connections' clocks must read the same time base).
     [[nodiscard]] seconds now() const noexcept { return units_[0].now(); }
 
     /// The architecture's self.body.pioneer(i); an i out of range gives a
@@ -195,8 +237,10 @@ public:
         for (auto& u : units_) sips += u.update();
         return sips;
     }
-    /// update(), then the state of pioneer(0) into memory at now(): every
-    /// key after a SIP, robot.connected on every call.
+    /// update(), then each Pioneer's state into memory at now(): every key
+    /// after a SIP of that Pioneer, robot.connected on every call; pioneer(i)
+    /// writes its keys with the i-th prefix of Keys (the plain keys for a
+    /// body of one without robot_keys).
     template <class A, class Memory>
     std::size_t update(A&&, Memory&) noexcept {
         static_assert(detail::no_time_argument<A, Memory>,
@@ -207,23 +251,55 @@ public:
 
     template <class Memory>
     std::size_t update(Memory& memory) noexcept {
-        const std::size_t before_sips = units_[0].state().sips;
+        static_assert(N == 1 || Keys::size == N,
+                      "borg body: the Pioneers of a body of several write their state under a key prefix each: "
+                      "body_controller body{robot_keys<\"left.\", \"right.\">{}, left_conn, right_conn} "
+                      "(robot_keys.hpp)");
+        std::array<std::size_t, N> before_sips{};
+        for (std::size_t i = 0; i != N; ++i) before_sips[i] = units_[i].state().sips;
         const std::size_t sips = update();
-        const seconds now = this->now();
-        if (units_[0].state().sips != before_sips) {
-            write_robot_state(memory, units_[0].state(), now);
-        } else {
-            write_connection_state(memory, units_[0].state(), now);
-        }
+        if constexpr (N == 1 || Keys::size == N) write_units(memory, before_sips, std::make_index_sequence<N>{});
         return sips;
     }
 
 private:
+    template <class Memory, std::size_t... I>
+    void write_units(Memory& memory, const std::array<std::size_t, N>& before_sips, std::index_sequence<I...>) noexcept {
+        const seconds now = this->now();
+        (write_unit<I>(memory, units_[I].state().sips != before_sips[I], now), ...);
+    }
+
+    template <std::size_t I, class Memory>
+    void write_unit(Memory& memory, bool new_sip, seconds now) noexcept {
+        if constexpr (Keys::size == 0) {
+            write_unit_keys<"">(memory, units_[I].state(), new_sip, now);
+        } else {
+            static constexpr auto prefix = std::get<I>(Keys::prefixes);
+            static_assert(robot_keys_declared<I, prefix, typename Memory::schema>::value);
+            write_unit_keys<prefix>(memory, units_[I].state(), new_sip, now);
+        }
+    }
+
+    template <fixed_string Prefix, class Memory>
+    static void write_unit_keys(Memory& memory, const pioneer_state& s, bool new_sip, seconds now) noexcept {
+        if (new_sip) {
+            write_robot_state<Prefix>(memory, s, now);
+        } else {
+            write_connection_state<Prefix>(memory, s, now);
+        }
+    }
+
     std::array<pioneer_type, N> units_;
     pioneer_type nowhere_{};
 };
 
-template <transport Transport, connection_clock Clock>
-body_controller(pioneer_connection<Transport, Clock>&) -> body_controller<Transport, 1, Clock>;
+template <transport Transport, connection_clock Clock, class... Rest>
+body_controller(pioneer_connection<Transport, Clock>&, Rest&...) -> body_controller<Transport, 1 + sizeof...(Rest), Clock>;
+template <fixed_string... P, transport Transport, connection_clock Clock, class... Rest>
+body_controller(robot_keys<P...>, pioneer_connection<Transport, Clock>&, Rest&...)
+    -> body_controller<Transport, 1 + sizeof...(Rest), Clock, robot_keys<P...>>;
+template <fixed_string... P, transport Transport, connection_clock Clock, class... Rest>
+body_controller(robot_keys<P...>, const command_options&, pioneer_connection<Transport, Clock>&, Rest&...)
+    -> body_controller<Transport, 1 + sizeof...(Rest), Clock, robot_keys<P...>>;
 
 }  // namespace borg::body

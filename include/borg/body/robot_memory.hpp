@@ -33,6 +33,11 @@
 // the robot has beyond N are ignored, elements beyond its discs are never
 // written. A key declared with another type than the one above is a build
 // error naming the key.
+//
+// With a key prefix (robot_keys.hpp), write_robot_state<"left.">(memory,
+// state, now) writes the same keys each with the prefix before its name
+// (left.robot.x, left.robot.sonar, ...): one robot's state among several.
+// robot_keys.hpp's robot_key_names lists the names above.
 #pragma once
 
 #include <cmath>
@@ -41,6 +46,7 @@
 
 #include "borg/body/arcos/sip.hpp"
 #include "borg/body/pioneer_connection.hpp"
+#include "borg/body/robot_keys.hpp"
 #include "borg/fixed_string.hpp"
 #include "borg/memory.hpp"
 #include "borg/memory_schema.hpp"
@@ -48,11 +54,11 @@
 
 namespace borg::body {
 
-/// Writes `v` to the key called Name if the memory's schema declares it.
-/// Returns whether it did.
-template <fixed_string Name, class Memory, class V>
+/// Writes `v` to the key called Prefix + Name if the memory's schema
+/// declares it. Returns whether it did.
+template <fixed_string Name, fixed_string Prefix = "", class Memory, class V>
 constexpr bool write_if_declared(Memory& memory, const V& v, seconds now) noexcept {
-    using K = find_key_t<typename Memory::schema, Name>;
+    using K = find_key_t<typename Memory::schema, join(Prefix, Name)>;
     if constexpr (std::is_void_v<K>) {
         return false;
     } else {
@@ -67,10 +73,10 @@ constexpr bool write_if_declared(Memory& memory, const V& v, seconds now) noexce
 }
 
 /// Writes each disc read in the last SIP into element i of the float array
-/// key robot.sonar, if the schema declares it.
-template <class Memory>
+/// key robot.sonar (Prefix + robot.sonar), if the schema declares it.
+template <fixed_string Prefix = "", class Memory>
 constexpr void write_sonar_ranges(Memory& memory, const pioneer_state& s, seconds now) noexcept {
-    using K = find_key_t<typename Memory::schema, "robot.sonar">;
+    using K = find_key_t<typename Memory::schema, join(Prefix, fixed_string{"robot.sonar"})>;
     if constexpr (!std::is_void_v<K>) {
         static_assert(array_key<K> && std::is_same_v<typename K::type, double>,
                       "borg body: robot.sonar must be declared \"float[N]\" in [memory]");
@@ -115,52 +121,53 @@ enum class sonar_group : std::uint8_t { front, left, rear, right };
 }
 
 /// Writes robot.connected alone (between SIPs, or when they stopped).
-template <class Memory>
+template <fixed_string Prefix = "", class Memory>
 constexpr void write_connection_state(Memory& memory, const pioneer_state& s, seconds now) noexcept {
-    write_if_declared<"robot.connected">(memory, s.connected, now);
+    write_if_declared<"robot.connected", Prefix>(memory, s.connected, now);
 }
 
-/// Writes the robot's state after a SIP into the keys `memory` declares.
-template <class Memory>
+/// Writes the robot's state after a SIP into the keys `memory` declares
+/// (each name after Prefix).
+template <fixed_string Prefix = "", class Memory>
 void write_robot_state(Memory& memory, const pioneer_state& s, seconds now) noexcept {
-    write_connection_state(memory, s, now);
+    write_connection_state<Prefix>(memory, s, now);
     if (s.sips == 0) return;  // nothing known yet
     const arcos::robot_state& r = s.sip;
-    write_if_declared<"robot.x">(memory, s.pose.x, now);
-    write_if_declared<"robot.y">(memory, s.pose.y, now);
-    write_if_declared<"robot.th">(memory, s.pose.th, now);
-    write_if_declared<"robot.vel">(memory, r.vel, now);
-    write_if_declared<"robot.rotvel">(memory, r.rot_vel, now);
-    write_if_declared<"robot.battery">(memory, r.battery, now);
-    write_if_declared<"robot.stalled">(memory, r.left_stall || r.right_stall, now);
-    write_if_declared<"robot.bumped">(memory, r.front_bumpers != 0 || r.rear_bumpers != 0, now);
-    write_if_declared<"robot.bumped_front">(memory, r.front_bumpers != 0, now);
-    write_if_declared<"robot.bumped_rear">(memory, r.rear_bumpers != 0, now);
-    write_if_declared<"robot.motors">(memory, r.motors_enabled, now);
-    write_if_declared<"robot.estop">(memory, r.estop, now);
+    write_if_declared<"robot.x", Prefix>(memory, s.pose.x, now);
+    write_if_declared<"robot.y", Prefix>(memory, s.pose.y, now);
+    write_if_declared<"robot.th", Prefix>(memory, s.pose.th, now);
+    write_if_declared<"robot.vel", Prefix>(memory, r.vel, now);
+    write_if_declared<"robot.rotvel", Prefix>(memory, r.rot_vel, now);
+    write_if_declared<"robot.battery", Prefix>(memory, r.battery, now);
+    write_if_declared<"robot.stalled", Prefix>(memory, r.left_stall || r.right_stall, now);
+    write_if_declared<"robot.bumped", Prefix>(memory, r.front_bumpers != 0 || r.rear_bumpers != 0, now);
+    write_if_declared<"robot.bumped_front", Prefix>(memory, r.front_bumpers != 0, now);
+    write_if_declared<"robot.bumped_rear", Prefix>(memory, r.rear_bumpers != 0, now);
+    write_if_declared<"robot.motors", Prefix>(memory, r.motors_enabled, now);
+    write_if_declared<"robot.estop", Prefix>(memory, r.estop, now);
     if (r.has(arcos::sip_tail::grip_state)) {
-        write_if_declared<"gripper.open">(memory, r.paddles == arcos::paddle_state::open, now);
-        write_if_declared<"gripper.closed">(memory, r.paddles == arcos::paddle_state::closed, now);
-        write_if_declared<"gripper.up">(memory, r.lift == arcos::lift_state::up, now);
-        write_if_declared<"gripper.down">(memory, r.lift == arcos::lift_state::down, now);
-        write_if_declared<"gripper.moving">(
+        write_if_declared<"gripper.open", Prefix>(memory, r.paddles == arcos::paddle_state::open, now);
+        write_if_declared<"gripper.closed", Prefix>(memory, r.paddles == arcos::paddle_state::closed, now);
+        write_if_declared<"gripper.up", Prefix>(memory, r.lift == arcos::lift_state::up, now);
+        write_if_declared<"gripper.down", Prefix>(memory, r.lift == arcos::lift_state::down, now);
+        write_if_declared<"gripper.moving", Prefix>(
             memory, r.paddles == arcos::paddle_state::moving || r.lift == arcos::lift_state::moving, now);
     }
     if (r.has(arcos::sip_tail::digin)) {
-        write_if_declared<"gripper.beam">(memory, (r.digin & arcos::digin_inner_beam) != 0, now);
-        write_if_declared<"gripper.outer_beam">(memory, (r.digin & arcos::digin_outer_beam) != 0, now);
+        write_if_declared<"gripper.beam", Prefix>(memory, (r.digin & arcos::digin_inner_beam) != 0, now);
+        write_if_declared<"gripper.outer_beam", Prefix>(memory, (r.digin & arcos::digin_outer_beam) != 0, now);
     }
     const auto sonar = [&]<fixed_string Name>(sonar_group g) {
-        if constexpr (!std::is_void_v<find_key_t<typename Memory::schema, Name>>) {
+        if constexpr (!std::is_void_v<find_key_t<typename Memory::schema, join(Prefix, Name)>>) {
             const double d = nearest_sonar(s, g);
-            if (!std::isnan(d)) write_if_declared<Name>(memory, d, now);
+            if (!std::isnan(d)) write_if_declared<Name, Prefix>(memory, d, now);
         }
     };
     sonar.template operator()<"sonar.front">(sonar_group::front);
     sonar.template operator()<"sonar.rear">(sonar_group::rear);
     sonar.template operator()<"sonar.left">(sonar_group::left);
     sonar.template operator()<"sonar.right">(sonar_group::right);
-    write_sonar_ranges(memory, s, now);
+    write_sonar_ranges<Prefix>(memory, s, now);
 }
 
 }  // namespace borg::body
