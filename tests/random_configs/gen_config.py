@@ -211,10 +211,11 @@ def utf8_len(s):
 # --------------------------------------------------------------------- model
 
 class Type:
-    def __init__(self, base, enum=None, capacity=None):
+    def __init__(self, base, enum=None, capacity=None, extent=None):
         self.base = base          # bool int float string enum
         self.enum = enum          # Enumeration, for enum
         self.capacity = capacity  # bytes, for string
+        self.extent = extent      # elements, for an array memory key ("float[16]"); None for one value
 
     def is_number(self):
         return self.base in ("int", "float")
@@ -443,6 +444,27 @@ class Generator:
             self.params = params        # Param
             self.children = children    # child names
 
+    def ref(self, k, sc, allow_param):
+        """(text, reads_param) of key k in a condition: an array key with an
+        index (a literal within it, an int parameter, or an int key)."""
+        r = self.rng
+        if k.type.extent is None:
+            return k.name, False
+        opts = ["lit", "lit"]
+        int_params = [p for p in sc.params if p.type.base == "int"] if allow_param else []
+        int_keys = [x for x in sc.keys if x.type.base == "int" and x.type.extent is None]
+        if int_params:
+            opts.append("param")
+        if int_keys:
+            opts.append("key")
+        o = r.choice(opts)
+        if o == "param":
+            return "%s[self.%s]" % (k.name, r.choice(int_params).name), True
+        if o == "key":
+            return "%s[%s]" % (k.name, r.choice(int_keys).name), False
+        i = r.choice([0, k.type.extent - 1, r.randrange(k.type.extent)])
+        return "%s[%s]" % (k.name, r.choice(["%d", " %d "]) % i), False
+
     def atom_number(self, sc, allow_param, allow_memory):
         """(text, reads_memory, reads_param, type) of a number."""
         r = self.rng
@@ -456,7 +478,8 @@ class Generator:
         o = r.choice(opts)
         if o == "key":
             k = r.choice(num_keys)
-            return k.name, True, False, k.type.base
+            text, p = self.ref(k, sc, allow_param)
+            return text, True, p, k.type.base
         if o == "param":
             p = r.choice(num_params)
             return "self." + p.name, False, True, p.type.base
@@ -529,13 +552,17 @@ class Generator:
             form = r.choice(["%s.%s()", "%s.%s", "self.%s.%s()", "self.%s.%s"])
             return form % (c, w), False, False, True
         if o == "bare_key":
-            return r.choice([k for k in sc.keys if k.type.base == "bool"]).name, True, False, False
+            text, p = self.ref(r.choice([k for k in sc.keys if k.type.base == "bool"]), sc, allow_param)
+            return text, True, p, False
         if o == "bare_param":
             return "self." + r.choice([p for p in sc.params if p.type.base == "bool"]).name, False, True, False
         # equal: two values of one type (bool, string, enumeration)
         vals = []
         if allow_memory:
-            vals += [(k.name, k.type, True, False) for k in sc.keys if not k.type.is_number()]
+            for k in sc.keys:
+                if not k.type.is_number():
+                    text, p = self.ref(k, sc, allow_param)
+                    vals.append((text, k.type, True, p))
         if allow_param:
             vals += [("self." + p.name, p.type, False, True) for p in sc.params if not p.type.is_number()]
         if not vals:
@@ -559,13 +586,14 @@ class Generator:
     def memory_atom(self, sc):
         r = self.rng
         k = r.choice(sc.keys)
+        name = self.ref(k, sc, False)[0]
         if k.type.base == "bool":
-            return k.name if r.random() < 0.5 else "%s == %s" % (k.name, r.choice(["true", "False"]))
+            return name if r.random() < 0.5 else "%s == %s" % (name, r.choice(["true", "False"]))
         if k.type.is_number():
-            return "%s %s %s" % (k.name, r.choice(["<", ">=", "==", "!="]), r.choice(["0", "1.5", "-3"]))
+            return "%s %s %s" % (name, r.choice(["<", ">=", "==", "!="]), r.choice(["0", "1.5", "-3"]))
         if k.type.base == "enum":
-            return "%s == %s" % (k.name, cond_string_literal(r, r.choice(k.type.enum.members)))
-        return "%s != %s" % (k.name, cond_string_literal(r, self.string_value(k.type.capacity)))
+            return "%s == %s" % (name, cond_string_literal(r, r.choice(k.type.enum.members)))
+        return "%s != %s" % (name, cond_string_literal(r, self.string_value(k.type.capacity)))
 
     def condition(self, sc, **kw):
         r = self.rng
@@ -616,6 +644,8 @@ class Generator:
             t = self.pick_type(enums)
             if t.base == "string" and r.random() < 0.3:
                 t = Type("string", capacity=r.choice([1, 3, 64, 4096]))
+            if t.base != "string" and r.random() < 0.2:
+                t = Type(t.base, enum=t.enum, extent=r.choice([1, 2, 3, 16, 16, 256]))
             freshness = r.choice([None, None, 0.5, 0.25, 10, 1e-3, 3600.0])
             desc = self.awkward_text() if r.random() < 0.2 else None
             keys.append(Key(name, t, freshness, desc))
@@ -738,6 +768,8 @@ class Generator:
     def key_value(self, k, table=False):
         r = self.rng
         decl = k.type.enum.name if k.type.base == "enum" else k.type.base
+        if k.type.extent is not None:
+            decl += r.choice(["[%d]", "[%d]", " [ %d ]"]) % k.type.extent
         needs_table = table or k.freshness is not None or k.description is not None or (
             k.type.base == "string" and k.type.capacity != self.default_capacity)
         if not needs_table and r.random() < 0.8:

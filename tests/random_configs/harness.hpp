@@ -41,31 +41,38 @@ inline constexpr std::string_view texts[] = {
 };
 
 /// Writes a random value of Key's type (sometimes one memory refuses: NaN, a
-/// text too long) at time t.
+/// text too long) at time t; to an array key, into one element, whose index
+/// is now and then outside the array (refused).
 template <class Key, class Memory>
 void write_random(Memory& m, random_source& r, borg::seconds t) {
     using T = typename Key::type;
+    [[maybe_unused]] const std::int64_t at =
+        borg::array_key<Key> ? static_cast<std::int64_t>(r.below(borg::key_extent_v<Key> + 2)) - 1 : 0;
+    const auto put = [&](const auto& v) {
+        if constexpr (borg::array_key<Key>) (void)m.write(Key{}, at, v, t);
+        else (void)m.template write<Key>(v, t);
+    };
     if constexpr (std::is_same_v<T, bool>) {
-        (void)m.template write<Key>(r.below(2) == 0, t);
+        put(r.below(2) == 0);
     } else if constexpr (std::is_same_v<T, std::int64_t>) {
         constexpr std::int64_t values[] = {0, 1, -1, 2, 3, 7, 10, 100, -300, std::numeric_limits<std::int64_t>::max(),
                                            std::numeric_limits<std::int64_t>::min()};
         const std::int64_t v = r.below(3) == 0 ? static_cast<std::int64_t>(r.below(21)) - 10
                                                : values[r.below(std::size(values))];
-        (void)m.template write<Key>(v, t);
+        put(v);
     } else if constexpr (std::is_same_v<T, double>) {
         constexpr double inf = std::numeric_limits<double>::infinity();
         const double values[] = {0.0, -0.0, 0.5, 1.5, -3.0, 1e300, -1e300, inf, -inf, 5e-324,
                                  std::numeric_limits<double>::quiet_NaN()};
         const double v = r.below(3) == 0 ? static_cast<double>(r.below(2001)) / 100.0 - 10.0
                                          : values[r.below(std::size(values))];
-        (void)m.template write<Key>(v, t);
+        put(v);
     } else if constexpr (borg::is_borg_string_v<T>) {
-        (void)m.template write<Key>(texts[r.below(std::size(texts))], t);
+        put(texts[r.below(std::size(texts))]);
     } else {
         static_assert(std::is_enum_v<T>, "borg random configs: a memory key of a type the harness does not know");
         constexpr auto count = borg::enumeration_traits<T>::names.size();
-        (void)m.template write<Key>(static_cast<T>(r.below(count)), t);
+        put(static_cast<T>(r.below(count)));
     }
 }
 

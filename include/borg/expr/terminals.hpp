@@ -77,14 +77,15 @@ struct index_literal {
 };
 
 /// A build error naming the key and the index when I is outside Key's
-/// elements: `array_index_in_range<robot::keys::robot_sonar, 16>`.
+/// elements: `array_index_in_range<robot::keys::robot_sonar, 16>()`.
 template <class Key, std::int64_t I>
-struct array_index_in_range {
-    static constexpr bool value = I >= 0 && static_cast<std::uint64_t>(I) < Key::extent;
-    static_assert(value,
+constexpr bool array_index_in_range() noexcept {
+    constexpr bool in_range = I >= 0 && static_cast<std::uint64_t>(I) < Key::extent;
+    static_assert(in_range,
                   "borg condition: the constant index is outside the array key (0 to extent - 1; the key and "
                   "the index are the template arguments of this array_index_in_range)");
-};
+    return in_range;
+}
 
 /// Element Index of the array key Key: `mem::robot_sonar[borg::index<2>]`,
 /// `mem::robot_sonar[self.side]`. Index is a node without state (a
@@ -151,8 +152,7 @@ struct memory_key<Key> {
     /// A constant index, checked against the extent: mem::robot_sonar[borg::index<2>].
     template <std::int64_t I>
     constexpr auto operator[](index_literal<I>) const noexcept {
-        constexpr bool in_range = array_index_in_range<Key, I>::value;  // its static_assert, once
-        (void)in_range;
+        (void)array_index_in_range<Key, I>();  // its static_assert names Key and I
         return memory_element<Key, index_literal<I>>{};
     }
     /// An index computed when the condition is evaluated: an int parameter
