@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """End-to-end fault cases: the demo as a user runs it against pioneer-sim.
 
-    fault_cases.py --fetch-cup EXE --sim EXE --world FILE [--logs DIR] CASE TRANSPORT
+    fault_cases.py --fetch-cup EXE --sim EXE --world FILE [--logs DIR] [--limit S] [--noise-seed N] CASE TRANSPORT
 
 runs `fetch_cup --robot tcp:127.0.0.1:PORT` (TRANSPORT tcp) or
 `fetch_cup --robot serial:PATH` (TRANSPORT pty, the simulator serving over
@@ -24,7 +24,8 @@ Cases:
   noise      pioneer-sim --noise 0.01 (bytes it sends corrupted): the task
              completes and the client's link stats show the corruption.
   noise_in   pioneer-sim --noise-in 0.005 (bytes it receives corrupted): the
-             task completes.
+             task completes (a command the client sends once and never again,
+             such as ENABLE 1 or GRIPPER, may be lost: then it does not).
   silent     a server that accepts (a pty nobody reads) and never answers: the
              client fails naming the address and "no answer to SYNC0 after 5
              tries" within 5 x 1 s and a margin.
