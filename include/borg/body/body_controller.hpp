@@ -59,6 +59,7 @@
 
 #include "borg/body/arcos/commands.hpp"
 #include "borg/body/arcos/robot_params.hpp"
+#include "borg/body/command_confirmation.hpp"
 #include "borg/body/pioneer_commands.hpp"
 #include "borg/body/pioneer_connection.hpp"
 #include "borg/body/robot_keys.hpp"
@@ -87,7 +88,9 @@ public:
             e_stop();
             return true;
         }
-        return commands_.act(a, value);
+        const bool ok = commands_.act(a, value);
+        if (ok) confirm_.requested(a, now());
+        return ok;
     }
     /// Translation m/s and rotation rad/s.
     void set_velocity(double v, double w) noexcept { commands_.set_velocity(v, w); }
@@ -112,8 +115,16 @@ public:
     bool lift_carry(seconds t) noexcept { return commands_.lift_carry(t); }
     /// Why the last request was refused (the action and the reason).
     [[nodiscard]] const request_refusal& last_refusal() const noexcept { return commands_.last_refusal(); }
-    void gripper(gripper_request g) noexcept { commands_.gripper(g); }
-    void enable_motors(bool on) noexcept { commands_.enable_motors(on); }
+    void gripper(gripper_request g) noexcept {
+        commands_.gripper(g);
+        confirm_.gripper(g, now());
+    }
+    void enable_motors(bool on) noexcept {
+        commands_.enable_motors(on);
+        confirm_.motors(on, now());
+    }
+    /// The requests followed until the SIPs show them (ENABLE, gripper), and how often one was asked again.
+    [[nodiscard]] const command_confirmation& confirmations() const noexcept { return confirm_; }
     /// Translation and rotation 0, and STOP, with the next cycle.
     void stop() noexcept { commands_.stop(); }
     /// E_STOP now (not merged, not waiting for the cycle).
@@ -154,6 +165,8 @@ public:
         if (st == link_status::connected && last_status_ != link_status::connected &&
             last_status_ != link_status::sip_lost) {
             commands_.new_session();
+            confirm_.forget();
+            if (conn_->options().enable_motors) confirm_.motors(true, now);
             if (const auto c = conn_->config(); c && c->sip_cycle >= 10) commands_.set_cycle(c->sip_cycle / 1000.0);
         }
         last_status_ = st;
@@ -165,6 +178,7 @@ public:
                 commands_.emit(now, params(), [this](const arcos::packet& p) { conn_->send(p); }, true));
         }
         sip_pending_ = st == link_status::connected && sips != 0;
+        if (sip_pending_) confirm_.check(conn_->state().sip, now, commands_);
         return sips;
     }
 
@@ -178,6 +192,7 @@ private:
     command_merger commands_{};
     link_status last_status_ = link_status::idle;
     bool sip_pending_ = false;  // a SIP came in the last update: its command cycle is due
+    command_confirmation confirm_{};
     seconds last_now_ = 0;
     std::uint64_t packets_sent_ = 0;
 };
@@ -212,12 +227,12 @@ public:
     /// The same, with the key prefix of each Pioneer's state:
     /// body_controller body{robot_keys<"left.", "right.">{}, left_conn, right_conn}.
     template <class... C>
-        requires(sizeof...(C) + 1 == N)
+        requires(is_robot_keys_v<Keys> && sizeof...(C) + 1 == N)
     body_controller(Keys, connection_type& first, C&... rest) noexcept
         : units_{pioneer_type{first}, pioneer_type{rest}...} {}
 
     template <class... C>
-        requires(sizeof...(C) + 1 == N)
+        requires(is_robot_keys_v<Keys> && sizeof...(C) + 1 == N)
     body_controller(Keys, const command_options& o, connection_type& first, C&... rest) noexcept
         : units_{pioneer_type{first, o}, pioneer_type{rest, o}...} {}
 
@@ -275,7 +290,7 @@ private:
             write_unit_keys<"">(memory, units_[I].state(), new_sip, now);
         } else {
             static constexpr auto prefix = std::get<I>(Keys::prefixes);
-            static_assert(robot_keys_declared<I, prefix, typename Memory::schema>::value);
+            check_robot_keys_declared<I, prefix, typename Memory::schema>();
             write_unit_keys<prefix>(memory, units_[I].state(), new_sip, now);
         }
     }

@@ -34,6 +34,7 @@
 #include <string_view>
 #include <tuple>
 #include <type_traits>
+#include <utility>
 
 #include "borg/fixed_string.hpp"
 #include "borg/memory_schema.hpp"
@@ -96,16 +97,30 @@ struct declares_robot_key<type_list<K...>> {
 template <memory_schema Schema, fixed_string Prefix>
 inline constexpr bool declares_robot_keys_v = detail::declares_robot_key<typename Schema::keys>::with(Prefix.view());
 
-/// The check of one unit's prefix: instantiated with the unit's index and
-/// prefix, so that the error names both.
+namespace detail {
+template <char... C>
+inline constexpr char prefix_text[] = {C..., '\0'};
+
+template <std::size_t Unit, memory_schema Schema, char... Prefix>
+constexpr void pioneer_keys_declared() noexcept {
+    static_assert(declares_robot_key<typename Schema::keys>::with(std::string_view{prefix_text<Prefix...>, sizeof...(Prefix)}),
+                  "borg body: the memory declares no key of pioneer(Unit) with its prefix (the unit's number and the "
+                  "prefix's characters follow the schema in this check's template arguments): a typo in "
+                  "robot_keys<...>, or the config generated without this robot's borg_pioneer_config(<prefix> <var>) "
+                  "copy of config/pioneer.config");
+}
+template <std::size_t Unit, fixed_string Prefix, memory_schema Schema, std::size_t... I>
+constexpr void check_robot_keys(std::index_sequence<I...>) noexcept {
+    pioneer_keys_declared<Unit, Schema, Prefix.chars[I]...>();
+}
+}  // namespace detail
+
+/// The check of one unit's prefix: a build error, whose instantiation names
+/// the unit and the prefix, if Schema declares no Pioneer key with Prefix.
 template <std::size_t Unit, fixed_string Prefix, memory_schema Schema>
-struct robot_keys_declared {
-    static_assert(declares_robot_keys_v<Schema, Prefix>,
-                  "borg body: the memory declares no key of this Pioneer (Unit, Prefix: see the instantiation): "
-                  "a typo in robot_keys<...>, or the config generated without this robot's "
-                  "borg_pioneer_config(<prefix> <var>) copy of config/pioneer.config");
-    static constexpr bool value = true;
-};
+constexpr void check_robot_keys_declared() noexcept {
+    detail::check_robot_keys<Unit, Prefix, Schema>(std::make_index_sequence<Prefix.size()>{});
+}
 
 /// Whether no two of the prefixes are equal.
 template <fixed_string... P>
