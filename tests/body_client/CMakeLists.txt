@@ -62,3 +62,20 @@ if(TARGET pioneer-sim)
   add_dependencies(test_two_robots_tcp pioneer-sim)
   set_tests_properties(test_two_robots_tcp PROPERTIES TIMEOUT 60)
 endif()
+
+# borg_pioneer_config's refusals, each saying what is wrong: a prefix that is
+# not names each followed by '.', a fragment line it cannot prefix, no fragment.
+# (CMake wraps the messages: the expected texts skip the line breaks.)
+foreach(case IN ITEMS "bad_prefix|left|${BORG_PIONEER_CONFIG}|the key prefix 'left' is not one or more.*followed by '\\.'"
+                      "unquoted_key|left.|${CMAKE_CURRENT_SOURCE_DIR}/pioneer_config_unquoted.config|pioneer_config_unquoted.config: a line.*quoted key.*'robot\\.y"
+                      "no_fragment|left.|${CMAKE_CURRENT_SOURCE_DIR}/no_such.config|BORG_PIONEER_CONFIG, the Pioneer's.*no_such\\.config")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 prefix)
+  list(GET parts 2 fragment)
+  list(GET parts 3 expected)
+  add_test(NAME body.pioneer_config.${name}
+    COMMAND ${CMAKE_COMMAND} -DPREFIX=${prefix} -DFRAGMENT=${fragment} -DWORK=${CMAKE_CURRENT_BINARY_DIR}/pioneer_config_${name}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/pioneer_config_case.cmake)
+  set_tests_properties(body.pioneer_config.${name} PROPERTIES LABELS body PASS_REGULAR_EXPRESSION "${expected}")
+endforeach()
