@@ -15,8 +15,9 @@
 // "left.robot.x", whose C++ name is left_robot_x. A prefix is compile-time
 // (keys are looked up by name at compile time), one per unit, and no two
 // units share one. borg_pioneer_config takes prefixes that are one or more
-// names each followed by '.', which borg-gen's key naming always accepts
-// (docs/config-names.md). The empty prefix "" is the plain keys.
+// names each followed by '.'; borg-gen checks the prefixed keys as any
+// others (docs/config-names.md: "m." is refused, a word of the condition
+// language, at its line of the copy). The empty prefix "" is the plain keys.
 //
 // A body of one Pioneer needs none of this: `body_controller body{robot}`
 // writes the plain keys (robot_keys<>, the default), and a schema that
