@@ -12,6 +12,7 @@ borg_add_doctest(test_body_client
     test_connection.cpp
     test_commands.cpp
     test_actions.cpp
+    test_confirmation.cpp
     test_memory.cpp
     test_sonar_memory.cpp
     test_executive.cpp

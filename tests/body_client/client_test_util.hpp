@@ -54,16 +54,18 @@ struct command_log {
 };
 
 /// The client end of the in-process link, whose robot-to-client bytes can
-/// be dropped (`mute`), as when a cable's receive line breaks.
+// be dropped (`mute`), as when a cable's receive line breaks, and whose
+// client-to-robot bytes can be lost (`deaf`), as on a noisy line.
 class gated_endpoint {
 public:
     explicit gated_endpoint(sim::link_endpoint<8192>& end) noexcept : end_(&end) {}
-    std::size_t write(const std::uint8_t* data, std::size_t n) noexcept { return end_->write(data, n); }
+    std::size_t write(const std::uint8_t* data, std::size_t n) noexcept { return deaf ? n : end_->write(data, n); }
     std::size_t read(std::uint8_t* out, std::size_t n) noexcept {
         const std::size_t got = end_->read(out, n);
         return mute ? 0 : got;
     }
     bool mute = false;
+    bool deaf = false;  // the client's bytes are lost on the way (taken, never delivered)
 
 private:
     sim::link_endpoint<8192>* end_;
