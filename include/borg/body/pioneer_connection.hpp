@@ -19,7 +19,10 @@
 // - SYNC0, SYNC1, SYNC2 in turn, each waiting up to `sync_timeout` (1 s)
 //   for its echo. An unanswered step is a try; the handshake starts again
 //   from SYNC0, and after `max_tries` (5) tries it fails with
-//   "no answer to SYNC<n> after <k> tries". A reply with the wrong number
+//   "no answer to SYNC<n> after <k> tries"; if bytes arrived meanwhile, it
+//   says how many and what the decoder made of them ("(168703 bytes
+//   arrived, none a valid packet: ...; wrong baud rate or not an ARCOS
+//   robot?)"), so noise is told apart from silence. A reply with the wrong number
 //   starts it again from SYNC0 (a late duplicate of the previous step's
 //   echo is ignored rather than taken for a wrong reply). A SIP means the
 //   robot was left open by an earlier client: CLOSE is sent, the bytes that
@@ -28,16 +31,25 @@
 // - The SYNC2 reply names the robot, its class and its subclass; the
 //   subclass (lower-cased) picks the robot parameters (arcos::find_params;
 //   `fallback_params` for an unknown one, else the connection is refused).
+//   A reply that cannot be read fails at once, saying what is missing
+//   ("the reply to SYNC2 could not be read (it has no data: ...)"). The
+//   three names are the robot's text: robot_name(), robot_class(),
+//   robot_subclass() and every message hold them escaped by
+//   arcos::escape_text() (control bytes and invalid UTF-8 as \xNN), so a
+//   terminal escape sequence in a name is shown, never acted on.
 // - OPEN; then, with `request_config`, CONFIG every 0.2 s until the 0x20
 //   packet comes or 1 s passed; then connected, and with `enable_motors`
-//   ENABLE 1.
+//   ENABLE 1. A CONFIG packet that parse_config() cannot read never
+//   replaces a good one: it is counted (stats().bad_configs) and said once
+//   a session in message(); config() keeps the last good one.
 // - The whole handshake is bounded by `connect_timeout`.
 // connect() calls an idle callable between polls (waiting on the transport
 // by default; a test on simulated time steps its simulator there).
 //
 // Once connected, every SIP is decoded (arcos::decode_sip) into state(),
 // with the odometry unwrapped (arcos::odometry). No SIP for `sip_timeout`
-// (2 s) makes the status sip_lost, with a message, and the motors are told
+// (2 s) makes the status sip_lost, with a message (which counts the SIPs
+// that came but were too short to read), and the motors are told
 // to stop (STOP, VEL 0, RVEL 0) if the link still takes writes; SIPs that
 // come back make it connected again. A transport that closes makes it
 // closed. disconnect() sends ENABLE 0 and CLOSE and closes the transport.
@@ -147,7 +159,9 @@ struct connection_stats {
     std::uint64_t restarts = 0;          // wrong replies and left-open robots
     std::uint64_t left_open_closes = 0;  // CLOSEs sent to a robot left open
     std::uint64_t config_packets = 0;
+    std::uint64_t bad_configs = 0;       // CONFIG packets parse_config could not read (not kept)
     std::uint64_t bad_sips = 0;          // SIPs too short to decode
+    std::uint64_t bytes_received = 0;    // every byte read from the transport
     std::uint64_t sip_losses = 0;        // times the SIPs stopped for sip_timeout
     std::uint64_t motor_stops = 0;       // times STOP, VEL 0, RVEL 0 were sent for a loss
     std::uint64_t reconnect_attempts = 0;  // transports reopened / handshakes started again
@@ -209,6 +223,11 @@ private:
         restarts_ = 0;
         connect_deadline_ = now + opt_.connect_timeout;
         decoder_.reset();
+        handshake_decoder_ = decoder_.stats();
+        handshake_bytes_ = stats_.bytes_received;
+        stale_echoes_ = 0;
+        session_bad_configs_ = 0;
+        bad_sips_at_last_sip_ = stats_.bad_sips;
         state_ = {};
         odometry_.reset();
         config_.reset();
@@ -278,6 +297,7 @@ private:
         for (int i = 0; i != 64 && transport_.is_open(); ++i) {
             const std::size_t n = transport_.read(buf.data(), buf.size());
             if (n == 0) break;
+            stats_.bytes_received += n;
             decoder_.feed(arcos::byte_span{buf.data(), n}, now, [this](arcos::packet_view p) { on_packet(p); });
         }
         decoder_.poll(now, [this](arcos::packet_view p) { on_packet(p); });
@@ -365,7 +385,9 @@ public:
     [[nodiscard]] std::string_view robot_name() const noexcept { return name_; }
     [[nodiscard]] std::string_view robot_class() const noexcept { return class_; }
     [[nodiscard]] std::string_view robot_subclass() const noexcept { return subclass_; }
-    /// The CONFIG packet, if one came.
+    /// The last CONFIG packet that could be read, if one came. Its strings
+    /// are the robot's bytes as sent: escape them (arcos::escape_text)
+    /// before printing.
     [[nodiscard]] std::optional<arcos::robot_config> config() const noexcept {
         if (!config_) return std::nullopt;
         return arcos::parse_config(config_->view());
@@ -405,7 +427,7 @@ private:
 
     template <class... A>
     void fail(const char* fmt, A... args) noexcept {
-        text<200> why;
+        text<254> why;
         if constexpr (sizeof...(A) == 0) {
             why.assign(fmt);
         } else {
@@ -427,13 +449,58 @@ private:
         return phase_ == handshake_phase::sync0 ? 0 : (phase_ == handshake_phase::sync1 ? 1 : 2);
     }
 
+    /// Robot-supplied text into t, escaped (arcos::escape_text).
+    template <std::size_t C>
+    static void escape_into(text<C>& t, std::string_view s) noexcept {
+        std::array<char, C> buf{};
+        t.assign(std::string_view{buf.data(), arcos::escape_text(s, buf.data(), C)});
+    }
+
+    /// What arrived in this handshake, for "no answer": "" if nothing did,
+    /// else the bytes and what the decoder made of them.
+    [[nodiscard]] text<200> handshake_noise() const noexcept {
+        using ull = unsigned long long;
+        const arcos::decoder_stats& d = decoder_.stats();
+        const arcos::decoder_stats& b = handshake_decoder_;
+        const ull bytes = stats_.bytes_received - handshake_bytes_;
+        text<200> out;
+        if (bytes == 0) return out;
+        const ull packets = d.packets - b.packets;
+        if (packets != 0) {
+            if (stale_echoes_ != 0) {
+                out.format(" (%llu bytes arrived in %llu packets; %u repeated an earlier echo instead of answering)",
+                           bytes, packets, stale_echoes_);
+            } else {
+                out.format(" (%llu bytes arrived in %llu packet%s, none an answer to SYNC%d)", bytes, packets,
+                           packets == 1 ? "" : "s", sync_step());
+            }
+            return out;
+        }
+        text<160> what;
+        const auto part = [&what](ull n, const char* one, const char* many) {
+            if (n == 0) return;
+            text<48> p;
+            p.format("%s%llu %s", what.empty() ? "" : ", ", n, n == 1 ? one : many);
+            what.append(p);
+        };
+        part(d.unknown_type - b.unknown_type, "packet of an unknown type", "packets of unknown types");
+        part(d.bad_checksum - b.bad_checksum, "bad checksum", "bad checksums");
+        part(d.bad_length - b.bad_length, "bad length", "bad lengths");
+        part(d.truncated - b.truncated, "packet cut short", "packets cut short");
+        part(d.skipped_bytes - b.skipped_bytes, "junk byte", "junk bytes");
+        out.format(" (%llu bytes arrived, none a valid packet%s%s; wrong baud rate or not an ARCOS robot?)", bytes,
+                   what.empty() ? "" : ": ", what.c_str());
+        return out;
+    }
+
     /// A restart (wrong reply or left-open robot); false if there were too many.
     bool count_restart(std::uint8_t got) noexcept {
         ++stats_.restarts;
         if (++restarts_ > opt_.max_restarts) {
             fail("the handshake kept starting over (%d times; last reply: packet type 0x%02X while waiting for the "
-                 "echo of SYNC%d)",
-                 restarts_ - 1, static_cast<unsigned>(got), sync_step());
+                 "echo of SYNC%d%s)",
+                 restarts_ - 1, static_cast<unsigned>(got), sync_step(),
+                 arcos::is_sip_type(got) ? ", a SIP: the robot goes on sending SIPs after CLOSE" : "");
             return false;
         }
         return true;
@@ -472,24 +539,46 @@ private:
             message_.format("%s was left open by an earlier client: CLOSE sent, starting over", describe_.c_str());
             return;
         }
-        if (k > 0 && type == k - 1 && p.data().empty()) return;  // a late duplicate echo of the previous step
+        if (k > 0 && type == k - 1 && p.data().empty()) {  // a late duplicate echo of the previous step
+            ++stale_echoes_;
+            return;
+        }
         if (!count_restart(type)) return;
         send_sync(0, now_);
     }
 
     void on_sync2_reply(arcos::packet_view p) noexcept {
-        const auto who = arcos::parse_sync2_reply(p);
-        if (!who) {
-            if (count_restart(p.type())) send_sync(0, now_);
+        arcos::robot_identity who;
+        const arcos::sync2_fault fault = arcos::read_sync2_reply(p, who);
+        escape_into(name_, who.name);
+        escape_into(class_, who.robot_class);
+        if (fault != arcos::sync2_fault::none) {
+            text<200> why;
+            switch (fault) {
+                case arcos::sync2_fault::no_data:
+                    why.assign("it has no data: the robot's name, class and subclass are missing");
+                    break;
+                case arcos::sync2_fault::no_class:
+                    why.format("it ends after the robot's name '%s': its class and subclass are missing",
+                               name_.c_str());
+                    break;
+                case arcos::sync2_fault::no_subclass:
+                    why.format("it ends after the robot's name '%s' and class '%s': its subclass is missing",
+                               name_.c_str(), class_.c_str());
+                    break;
+                default: why.format("packet type 0x%02X", static_cast<unsigned>(p.type())); break;
+            }
+            fail("the reply to SYNC2 could not be read (%s)", why.c_str());
             return;
         }
-        name_.assign(who->name);
-        class_.assign(who->robot_class);
-        subclass_.clear();
-        for (const char c : who->subclass) {
-            const char l = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-            subclass_.append(std::string_view{&l, 1});
+        // Lower-cased (as ARIA does) before escaping, so an escape's hex digits stay as written.
+        std::array<char, arcos::max_count> lower{};
+        std::size_t n = 0;
+        for (const char c : who.subclass) {
+            if (n == lower.size()) break;
+            lower[n++] = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
         }
+        escape_into(subclass_, std::string_view{lower.data(), n});
         params_ = arcos::find_params(subclass_.view());
         if (!params_) params_ = opt_.fallback_params;
         if (!params_) {
@@ -524,6 +613,11 @@ private:
             message_.format("connected to %s: %s (%s %s)", describe_.c_str(), name_.c_str(), class_.c_str(),
                             subclass_.c_str());
         }
+        if (!config_ && session_bad_configs_ != 0) {
+            text<80> note;
+            note.format("; no readable CONFIG (%u could not be read)", session_bad_configs_);
+            message_.append(note);
+        }
         if (opt_.enable_motors) send(arcos::cmd::enable(true));
     }
 
@@ -535,6 +629,16 @@ private:
         }
         if (type == arcos::config_packet_type) {
             ++stats_.config_packets;
+            if (!arcos::parse_config(p)) {
+                ++stats_.bad_configs;
+                if (session_bad_configs_++ == 0 && phase_ == handshake_phase::done) {
+                    message_.format("a CONFIG packet from %s could not be read (%u data bytes: it ends before its "
+                                    "required fields do); %s",
+                                    describe_.c_str(), static_cast<unsigned>(p.data().size()),
+                                    config_ ? "the last good one is kept" : "no CONFIG is kept");
+                }
+                return;  // the last good one stays; in the handshake, CONFIG is asked for again
+            }
             config_.emplace(p);
             if (phase_ == handshake_phase::config) finish_connect();
         }
@@ -554,6 +658,7 @@ private:
             status_ = link_status::connected;
         }
         state_.last_sip_at = now_;
+        bad_sips_at_last_sip_ = stats_.bad_sips;
         ++new_sips_;
     }
 
@@ -581,7 +686,7 @@ private:
                         ++stats_.sync_tries;
                         const int k = sync_step();
                         if (++tries_ >= opt_.max_tries) {
-                            fail("no answer to SYNC%d after %d tries", k, tries_);
+                            fail("no answer to SYNC%d after %d tries%s", k, tries_, handshake_noise().c_str());
                             return;
                         }
                         send_sync(0, now);
@@ -617,6 +722,12 @@ private:
                 }
                 message_.format("no SIP from %s for %.1f s: %s", describe_.c_str(), now - since,
                                 writable ? "STOP, VEL 0 and RVEL 0 sent" : "the link takes no writes");
+                if (stats_.bad_sips != bad_sips_at_last_sip_) {
+                    text<80> note;
+                    note.format(" (%llu SIPs came too short to read)",
+                                static_cast<unsigned long long>(stats_.bad_sips - bad_sips_at_last_sip_));
+                    message_.append(note);
+                }
             }
         }
     }
@@ -722,7 +833,12 @@ private:
     text<63> class_;
     text<63> subclass_;
     const arcos::robot_params* params_ = nullptr;
-    std::optional<arcos::packet> config_;
+    std::optional<arcos::packet> config_;  // the last CONFIG that parse_config() read
+    unsigned session_bad_configs_ = 0;
+    arcos::decoder_stats handshake_decoder_{};  // the decoder's counts when the handshake began
+    std::uint64_t handshake_bytes_ = 0;
+    unsigned stale_echoes_ = 0;
+    std::uint64_t bad_sips_at_last_sip_ = 0;
 
     pioneer_state state_{};
     arcos::odometry odometry_{};
