@@ -673,6 +673,7 @@ int run_real(const options& o, const borg::sim::world& w, Transport link) {
     auto lost = [&] {
         fmt::print("\nFAILED: the link to the robot is {}: {}\n", borg::body::to_string(conn.status()), conn.message());
         print_link_stats(conn);
+        conn.disconnect();                // ENABLE 0 and CLOSE if the link still takes them
         finish_run(exec, log, o, false);  // the stats and the trace are still written
         return 3;
     };
