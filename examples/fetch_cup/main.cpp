@@ -635,9 +635,9 @@ void print_link_stats(const Connection& conn) {
     const auto& d = conn.decoder_stats();
     const auto& c = conn.stats();
     fmt::print("link stats: {} packets, bad checksums {}, bad lengths {}, truncated {}, resyncs {} ({} junk bytes), "
-               "SIP losses {}, motor stops {}, reconnects {}\n",
-               d.packets, d.bad_checksum, d.bad_length, d.truncated, d.dropped(), d.skipped_bytes, c.sip_losses,
-               c.motor_stops, c.reconnects);
+               "unreadable SIPs {}, unreadable CONFIGs {}, SIP losses {}, motor stops {}, reconnects {}\n",
+               d.packets, d.bad_checksum, d.bad_length, d.truncated, d.dropped(), d.skipped_bytes, c.bad_sips,
+               c.bad_configs, c.sip_losses, c.motor_stops, c.reconnects);
 }
 
 template <class Root, class Transport>
