@@ -124,9 +124,47 @@ target_compile_options(firmware_tick PRIVATE ${firmware_compile_options})
 add_executable(heap_probe EXCLUDE_FROM_ALL heap_probe.cpp)
 firmware_target(heap_probe)
 
+# ---------------------------------------------------------------- the robot firmware
+# robot.elf: firmware/robot (the fetch-the-cup task over the Pioneer client
+# of borg/body) on the board layer firmware/board for QEMU's mps2-an386,
+# its header generated from robot/behaviors.config and config/pioneer.config.
+set(BORG_ROBOT_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/robot/behaviors.config" CACHE FILEPATH
+    "the robot firmware's behaviors.config")
+set(BORG_PIONEER_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/../config/pioneer.config" CACHE FILEPATH
+    "the Pioneer's memory keys: <repo>/config/pioneer.config")
+option(BORG_FIRMWARE_SEMIHOSTING "robot.elf: console and exit status by semihosting (QEMU; off on a core without a debugger)" ON)
+foreach(f IN ITEMS "${BORG_ROBOT_CONFIG}" "${BORG_PIONEER_CONFIG}")
+  if(NOT EXISTS "${f}")
+    message(FATAL_ERROR "borg firmware: ${f} does not exist (BORG_ROBOT_CONFIG, BORG_PIONEER_CONFIG)")
+  endif()
+endforeach()
+set(robot_generated_dir "${CMAKE_CURRENT_BINARY_DIR}/robot_generated")
+set(robot_generated_header "${robot_generated_dir}/behaviors.hpp")
+file(MAKE_DIRECTORY "${robot_generated_dir}")
+add_custom_command(
+  OUTPUT "${robot_generated_header}"
+  COMMAND "${BORG_GEN}" "${BORG_ROBOT_CONFIG}" "${BORG_PIONEER_CONFIG}" -o "${robot_generated_header}" --namespace robot
+  DEPENDS "${BORG_ROBOT_CONFIG}" "${BORG_PIONEER_CONFIG}" "${BORG_GEN}"
+  COMMENT "borg-gen ${BORG_ROBOT_CONFIG} ${BORG_PIONEER_CONFIG}"
+  VERBATIM)
+
+set(board_linker_script "${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an386.ld")
+add_executable(robot robot/main.cpp board/mps2_an386.cpp format.cpp "${robot_generated_header}")
+target_include_directories(robot PRIVATE "${robot_generated_dir}" "${CMAKE_CURRENT_SOURCE_DIR}" "${BORG_INCLUDE_DIR}")
+target_compile_options(robot PRIVATE ${firmware_compile_options} -idirafter "${BORG_BOOST_INCLUDE_DIR}")
+target_compile_definitions(robot PRIVATE BORG_BOARD_SEMIHOSTING=$<BOOL:${BORG_FIRMWARE_SEMIHOSTING}>)
+target_link_options(robot PRIVATE
+  --specs=nano.specs --specs=nosys.specs -nostartfiles
+  -T${board_linker_script}
+  -Wl,--gc-sections
+  -Wl,-Map=$<TARGET_FILE_DIR:robot>/robot.map
+  ${heap_guard})
+set_target_properties(robot PROPERTIES SUFFIX ".elf" LINK_DEPENDS ${board_linker_script})
+
 # Where the objects are, for the footprint check (tests/firmware).
 file(GENERATE OUTPUT "${CMAKE_CURRENT_BINARY_DIR}/firmware_files.cmake" CONTENT
 "set(FIRMWARE_TICK_OBJECT \"$<TARGET_OBJECTS:firmware_tick>\")
 set(FIRMWARE_ELF \"$<TARGET_FILE:firmware>\")
 set(FIRMWARE_HEAP_PROBE_ELF \"$<TARGET_FILE:heap_probe>\")
+set(FIRMWARE_ROBOT_ELF \"$<TARGET_FILE:robot>\")
 ")

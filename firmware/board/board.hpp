@@ -1,0 +1,82 @@
+// firmware/board/board.hpp - what the robot firmware needs from its board,
+// and all it knows of it.
+//
+//   board::init();                                   // clocks, SysTick at 1 kHz, the serial port, the console
+//   board::console("robot: starting\n");
+//   std::uint8_t b[64];
+//   const std::size_t n = board::serial_read(b, sizeof b);   // never blocks
+//   board::serial_write(b, n);                               // never blocks: bytes taken
+//   while (board::now() < 1.0) board::wait_for_interrupt();  // seconds since init()
+//   board::exit(0);                                          // the program's status (on QEMU: its exit status)
+//
+// A port to another board (an STM32 with a USART, say) implements exactly
+// these functions in its own folder beside this one and links that instead
+// of mps2_an386.cpp; nothing else in firmware/ names a register, an
+// interrupt number or an address. The rules every port keeps:
+// - init() runs once, first; it starts a 1 kHz SysTick and the serial port
+//   (8N1 at the robot's baud rate) with receive and transmit interrupts.
+// - now() is monotonic, in seconds since init(): the SysTick's milliseconds
+//   plus the sub-millisecond part from SysTick's current value, so two
+//   readings within one millisecond differ.
+// - serial_read() and serial_write() never block and never allocate: the
+//   interrupt handlers move bytes between the UART and two fixed ring
+//   buffers (serial_capacity bytes each). serial_write() takes what fits and
+//   returns how many it took. A byte received while the receive ring is
+//   full is dropped and counted (serial_stats().rx_dropped).
+// - console() writes text for a person (the semihosting console on QEMU;
+//   a debug UART or nothing on a board without a debugger). exit(status)
+//   ends the program: it first drains the serial port's transmit ring
+//   (bounded, 100 ms), so the last commands reach the robot.
+// - cycles() counts the core clock since init() (from SysTick; for
+//   measurement only), idle_cycles() the part spent in wait_for_interrupt().
+// Semihosting (console and exit on QEMU) halts a real core that has no
+// debugger attached: it is behind one switch, BORG_BOARD_SEMIHOSTING
+// (CMake option BORG_FIRMWARE_SEMIHOSTING), and only in the board's file.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string_view>
+
+namespace board {
+
+/// Bytes each serial ring buffer holds.
+inline constexpr std::size_t serial_capacity = 1024;
+
+struct serial_counts {
+    std::uint32_t rx_bytes = 0;    // bytes received into the ring
+    std::uint32_t rx_dropped = 0;  // bytes received while the ring was full (lost)
+    std::uint32_t tx_bytes = 0;    // bytes handed to the UART
+};
+
+void init() noexcept;
+
+/// Seconds since init(), monotonic, resolution below a microsecond.
+[[nodiscard]] double now() noexcept;
+
+/// Core clock cycles since init() (from SysTick), and those spent waiting for an interrupt.
+[[nodiscard]] std::uint64_t cycles() noexcept;
+[[nodiscard]] std::uint64_t idle_cycles() noexcept;
+/// The core clock, Hz.
+[[nodiscard]] std::uint32_t core_clock_hz() noexcept;
+
+/// Takes up to n received bytes out of the receive ring; 0 when none came.
+[[nodiscard]] std::size_t serial_read(std::uint8_t* out, std::size_t n) noexcept;
+/// Puts up to n bytes into the transmit ring; returns how many fit.
+std::size_t serial_write(const std::uint8_t* data, std::size_t n) noexcept;
+/// True when bytes wait in the receive ring.
+[[nodiscard]] bool serial_readable() noexcept;
+/// "UART0": the port, for messages.
+[[nodiscard]] std::string_view serial_name() noexcept;
+[[nodiscard]] serial_counts serial_stats() noexcept;
+
+/// Text for a person (no newline added).
+void console(std::string_view text) noexcept;
+
+/// Ends the program with this status (0: the task was done).
+[[noreturn]] void exit(int status) noexcept;
+
+/// Sleeps until the next interrupt (SysTick wakes it within 1 ms).
+void wait_for_interrupt() noexcept;
+
+}  // namespace board

@@ -1,0 +1,497 @@
+// The robot firmware: the demo's fetch-the-cup task (examples/fetch_cup) on
+// a Cortex-M4, driving a Pioneer on the board's serial port, closed loop,
+// with perception from the robot's SIPs only.
+//
+//   qemu-system-arm -M mps2-an386 -nographic -monitor none
+//       -semihosting-config enable=on,target=native
+//       -serial tcp:127.0.0.1:8101 -kernel robot.elf    # pioneer-sim --world sim/worlds/apartment.world
+//
+// The behaviors are firmware/robot/behaviors.config with
+// config/pioneer.config. The Pioneer client is borg/body's, unchanged, over
+// firmware::uart_transport on the board's clock (uart_transport.hpp). The
+// program connects (the handshake), updates the body at every interrupt
+// (1 kHz at least) and ticks the behaviors after each SIP (10 Hz; every
+// 0.15 s if none came), as the host demo does. Perception: the pose is the
+// odometry from the apartment's start pose; the robot is at a location
+// within 0.2 m of it; the cup is held when the paddles are closed with the
+// inner beam broken. The apartment's locations, doors and walls are
+// constants below (sim/worlds/apartment.world; there is no file system).
+//
+// The console (semihosting) gets one line per link status change and per
+// behavior start, finish, failure, exception and stop, then a summary. Exit
+// status: 0 the cup reached the kitchen (the task finished and the pose is
+// within 0.6 m of it), 1 the task failed (or 300 s passed), 2 the handshake
+// failed, 3 the link was lost during the task (no SIP for 2 s: the
+// connection sent STOP, VEL 0 and RVEL 0, and nothing but ENABLE 0 and
+// CLOSE follows). No heap, no exceptions, no RTTI; every object is static.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdarg>
+#include <cstddef>
+#include <cstdint>
+#include <cstdio>
+#include <numbers>
+#include <optional>
+
+#include "behaviors.hpp"
+
+#include <borg/body/body_controller.hpp>
+#include <borg/executive.hpp>
+
+#include "board/board.hpp"
+#include "uart_transport.hpp"
+
+using namespace borg::body::actions;
+
+namespace {
+
+using connection = borg::body::pioneer_connection<firmware::uart_transport, firmware::board_clock>;
+using controller = borg::body::body_controller<firmware::uart_transport, 1, firmware::board_clock>;
+
+// ------------------------------------------------------------ the console
+
+__attribute__((format(printf, 1, 2))) void say(const char* fmt, ...) {
+    char line[320];
+    va_list args;
+    va_start(args, fmt);
+    std::vsnprintf(line, sizeof line, fmt, args);
+    va_end(args);
+    board::console(line);
+}
+
+// ------------------------------------------------------------ the apartment (sim/worlds/apartment.world)
+
+struct vec2 {
+    double x = 0, y = 0;
+};
+struct segment {
+    vec2 a, b;
+};
+
+struct start_pose {
+    double x = 1.0, y = 1.0, th = 0.0;
+} constexpr start;
+
+/// Where each robot::location is, in the order of the enumeration.
+constexpr std::array<vec2, 4> location_at = {{
+    {1.0, 1.0},   // hallway
+    {2.0, 4.5},   // kitchen
+    {6.5, 3.0},   // living room
+    {6.5, 3.85},  // table (facing north there, the cup is between the paddles)
+}};
+static_assert(borg::enumeration_traits<robot::location>::names.size() == location_at.size(),
+              "firmware/robot: one position per location of behaviors.config");
+
+constexpr vec2 kitchen = location_at[static_cast<std::size_t>(robot::location::kitchen)];
+
+/// The walls and the furniture's edges (boxes as their four sides).
+constexpr std::array<segment, 10 + 6 * 4> walls = [] {
+    std::array<segment, 10 + 6 * 4> w{};
+    std::size_t n = 0;
+    for (const segment s : {segment{{0, 0}, {9, 0}}, segment{{9, 0}, {9, 7}}, segment{{9, 7}, {0, 7}},
+                            segment{{0, 7}, {0, 0}}, segment{{0, 2}, {1.5, 2}}, segment{{2.5, 2}, {4, 2}},
+                            segment{{4, 2}, {6.0, 2}}, segment{{7.2, 2}, {9, 2}}, segment{{4, 2}, {4, 4}},
+                            segment{{4, 5}, {4, 7}}})
+        w[n++] = s;
+    constexpr double boxes[6][4] = {{0, 6.4, 3, 7},           {8.2, 3.0, 9, 5.5},       {5.90, 4.40, 5.95, 4.45},
+                                    {7.05, 4.40, 7.10, 4.45}, {5.90, 5.15, 5.95, 5.20}, {7.05, 5.15, 7.10, 5.20}};
+    for (const auto& b : boxes) {
+        w[n++] = {{b[0], b[1]}, {b[2], b[1]}};
+        w[n++] = {{b[2], b[1]}, {b[2], b[3]}};
+        w[n++] = {{b[2], b[3]}, {b[0], b[3]}};
+        w[n++] = {{b[0], b[3]}, {b[0], b[1]}};
+    }
+    return w;
+}();
+
+/// The room a point is in: 0 hallway, 1 kitchen, 2 living room.
+int room_of(vec2 p) { return p.y < 2.0 ? 0 : (p.x < 4.0 ? 1 : 2); }
+
+double wrap(double a) {
+    while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
+    while (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
+    return a;
+}
+
+vec2 closest_point(const segment& s, vec2 p) {
+    const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
+    const double len2 = dx * dx + dy * dy;
+    double u = len2 > 0 ? ((p.x - s.a.x) * dx + (p.y - s.a.y) * dy) / len2 : 0;
+    u = std::clamp(u, 0.0, 1.0);
+    return {s.a.x + u * dx, s.a.y + u * dy};
+}
+
+struct pose2 {
+    double x = 0, y = 0, th = 0;
+    [[nodiscard]] vec2 position() const { return {x, y}; }
+    /// p in this pose's frame.
+    [[nodiscard]] vec2 to_local(vec2 p) const {
+        const double dx = p.x - x, dy = p.y - y, c = std::cos(th), s = std::sin(th);
+        return {c * dx + s * dy, -s * dx + c * dy};
+    }
+};
+
+}  // namespace
+
+// ------------------------------------------------------------ the body
+
+/// What the implementations drive: the Pioneer on the serial port.
+struct robot_body {
+    borg::body::pioneer_unit<firmware::uart_transport, firmware::board_clock>* unit = nullptr;
+    bool act(borg::body::pioneer_action a, double v = borg::body::command_merger::none) { return unit->act(a, v); }
+    void set_velocity(double v, double w) { unit->set_velocity(v, w); }
+    [[nodiscard]] static vec2 where(robot::location l) { return location_at[static_cast<std::size_t>(l)]; }
+};
+
+namespace {
+
+/// The robot's pose in the world frame, as perception last wrote it (fresh).
+template <class Ctx>
+std::optional<pose2> pose_of(Ctx& ctx) {
+    const auto& m = ctx.memory();
+    const auto x = m.value(robot::mem::pose_x);
+    const auto y = m.value(robot::mem::pose_y);
+    const auto th = m.value(robot::mem::pose_th);
+    if (!x || !y || !th || ctx.now() - m.written_at(robot::mem::pose_x) > 0.5) return std::nullopt;
+    return pose2{*x, *y, *th};
+}
+
+/// Turn towards `goal` on the spot, then drive to it steering. True once within `tolerance`.
+struct steering {
+    bool turning = true;
+    double distance = 0;
+    template <class Ctx>
+    bool drive(Ctx& ctx, vec2 goal, double tolerance) {
+        auto& body = ctx.body();
+        const auto p = pose_of(ctx);
+        if (!p) {
+            body.set_velocity(0, 0);
+            return false;
+        }
+        const double dx = goal.x - p->x, dy = goal.y - p->y;
+        distance = std::hypot(dx, dy);
+        if (distance < tolerance) return true;
+        const double err = wrap(std::atan2(dy, dx) - p->th);
+        if (turning && std::fabs(err) < 0.06) turning = false;
+        if (!turning && std::fabs(err) > 0.7) turning = true;
+        if (turning) {
+            body.set_velocity(0, std::clamp(1.5 * err, -0.8, 0.8));
+            return false;
+        }
+        body.set_velocity(std::clamp(0.8 * distance, 0.06, 0.45), std::clamp(2.0 * err, -0.6, 0.6));
+        return false;
+    }
+};
+
+// A parent fails when a child's failure lasts: a child that failed in its
+// update() is retried with its next implementation (retry_next) at its next
+// tick, so a failure seen for one tick only is not final.
+template <std::size_t N>
+struct failure_watch {
+    std::array<bool, N> seen{};
+    bool lasting(std::size_t i, bool failed_now) {
+        const bool r = failed_now && seen[i];
+        seen[i] = failed_now;
+        return r;
+    }
+};
+
+}  // namespace
+
+// ------------------------------------------------------------ implementations (as examples/fetch_cup's)
+
+// Turn towards the goal, then drive straight at it; fails where a wall is in the way.
+struct robot::goto_location_direct {
+    steering s;
+    bool blocked = false;
+    /// A wall ahead closer than 15 cm to the robot's body (radius 0.25 m), by the map.
+    template <class Ctx>
+    static bool wall_ahead(Ctx& ctx) {
+        const auto p = pose_of(ctx);
+        if (!p) return false;
+        for (const auto& wall : walls) {
+            const vec2 c = closest_point(wall, p->position());
+            if (std::hypot(c.x - p->x, c.y - p->y) < 0.40 && p->to_local(c).x > 0.05) return true;
+        }
+        return false;
+    }
+    void update(auto& ctx) {
+        const vec2 goal = robot_body::where(ctx.params().location);
+        if (blocked) return ctx.body().set_velocity(0, 0);
+        if (s.drive(ctx, goal, 0.08)) return ctx.body().set_velocity(0, 0);
+        const auto front = ctx.memory().value(robot::mem::sonar_front);
+        if (!s.turning && s.distance > 0.4 && ((front && *front < 0.3) || wall_ahead(ctx))) {
+            blocked = true;
+            ctx.body().set_velocity(0, 0);
+            ctx.set_failed("a wall is in the way");
+        }
+    }
+};
+
+// A path through the doors: to the door of the room the robot is in, through it, then to the goal.
+struct robot::goto_location_waypoints {
+    std::array<vec2, 4> path{};
+    std::size_t size = 0, next = 0;
+    bool planned = false;
+    steering s;
+    void plan(vec2 from, vec2 goal) {
+        const int a = room_of(from), b = room_of(goal);
+        if (a != b) {
+            if (a + b == 1) {  // hallway - kitchen, door at x 2.0
+                path[size++] = {2.0, a == 0 ? 1.4 : 2.6};
+                path[size++] = {2.0, a == 0 ? 2.6 : 1.4};
+            } else if (a + b == 2) {  // hallway - living room, door at x 6.6
+                path[size++] = {6.6, a == 0 ? 1.4 : 2.6};
+                path[size++] = {6.6, a == 0 ? 2.6 : 1.4};
+            } else {  // kitchen - living room, door at y 4.5
+                path[size++] = {a == 1 ? 3.4 : 4.6, 4.5};
+                path[size++] = {a == 1 ? 4.6 : 3.4, 4.5};
+            }
+        }
+        path[size++] = goal;
+    }
+    void update(auto& ctx) {
+        const vec2 goal = robot_body::where(ctx.params().location);
+        if (!planned) {
+            const auto p = pose_of(ctx);
+            if (!p) return;
+            plan(p->position(), goal);
+            planned = true;
+        }
+        const bool last = next + 1 == size;
+        if (s.drive(ctx, path[next], last ? 0.08 : 0.15)) {
+            if (last) return ctx.body().set_velocity(0, 0);
+            ++next;
+            s.turning = true;
+        }
+    }
+};
+
+struct robot::open_gripper_1 {
+    void on_start(auto& ctx) { ctx.body().act(OPEN); }
+    void update(auto& ctx) { ctx.body().set_velocity(0, 0); }
+};
+
+// Creep towards the cup until it breaks the inner beam (no bearing from SIPs: straight on).
+struct robot::approach_object_1 {
+    void update(auto& ctx) {
+        const auto& m = ctx.memory();
+        const auto bearing = m.value(robot::mem::cup_bearing);
+        if (bearing && ctx.now() - m.written_at(robot::mem::cup_bearing) <= 0.5) {
+            ctx.body().set_velocity(std::fabs(*bearing) < 0.3 ? 0.06 : 0.0, std::clamp(1.5 * *bearing, -0.4, 0.4));
+        } else {
+            ctx.body().set_velocity(0.06, 0.0);
+        }
+    }
+};
+
+struct robot::close_gripper_1 {
+    void on_start(auto& ctx) { ctx.body().act(CLOSE); }
+    void update(auto& ctx) { ctx.body().set_velocity(0, 0); }
+};
+
+struct robot::grab_object_1 {
+    failure_watch<1> w;
+    void update(auto& ctx) {
+        if (w.lasting(0, ctx.child(robot::children::grab_object_1::approach).failed())) ctx.set_failed("approach failed");
+    }
+};
+
+struct robot::walk_and_grab_1 {
+    failure_watch<2> w;
+    void update(auto& ctx) {
+        if (w.lasting(0, ctx.child(robot::children::walk_and_grab_1::grab).failed())) ctx.set_failed("grab failed");
+        if (w.lasting(1, ctx.child(robot::children::walk_and_grab_1::walk_to_kitchen).failed()))
+            ctx.set_failed("walk_to_kitchen failed");
+    }
+};
+
+struct robot::fetch_cup_1 {
+    failure_watch<2> w;
+    void update(auto& ctx) {
+        if (w.lasting(0, ctx.child(robot::children::fetch_cup_1::to_table).failed())) ctx.set_failed("to_table failed");
+        if (w.lasting(1, ctx.child(robot::children::fetch_cup_1::deliver).failed())) ctx.set_failed("deliver failed");
+    }
+};
+
+// ------------------------------------------------------------ the program
+
+namespace {
+
+double origin = 0;  // board time when the program started: every line's t= is from here
+
+/// One line per behavior event.
+struct printer {
+    void on_event(const borg::trace_event& e) {
+        const double at = e.at - origin > 0 ? e.at - origin : 0.0;
+        const auto n = static_cast<int>(e.name.size());
+        switch (e.kind) {
+            case borg::trace_event::start:
+                say("t=%6.1f s  start    %-16.*s %.*s with %.*s%s%.*s\n", at, n, e.name.data(),
+                    static_cast<int>(e.behavior.size()), e.behavior.data(), static_cast<int>(e.implementation.size()),
+                    e.implementation.data(), e.detail.empty() ? "" : " : ", static_cast<int>(e.detail.size()),
+                    e.detail.data());
+                break;
+            case borg::trace_event::finish: say("t=%6.1f s  finish   %.*s\n", at, n, e.name.data()); break;
+            case borg::trace_event::stop:
+                say("t=%6.1f s  stop     %-16.*s (%.*s)\n", at, n, e.name.data(), static_cast<int>(e.detail.size()),
+                    e.detail.data());
+                break;
+            default: {
+                const auto k = borg::to_string(e.kind);
+                say("t=%6.1f s  %-8.*s %-16.*s %.*s\n", at, static_cast<int>(k.size()), k.data(), n, e.name.data(),
+                    static_cast<int>(e.detail.size()), e.detail.data());
+                break;
+            }
+        }
+    }
+};
+
+using executive = borg::executive<robot::fetch_cup, robot_body, printer>;
+
+connection conn{firmware::uart_transport{}, firmware::board_clock{}, {.enable_motors = true}};
+controller ctl{conn};
+robot_body body{&ctl.pioneer(0)};
+executive exec{body, printer{}, 1};
+
+/// Prints the link's status and message when the status changed.
+struct link_watch {
+    borg::body::link_status last = borg::body::link_status::idle;
+    void operator()() {
+        const auto st = conn.status();
+        if (st == last) return;
+        last = st;
+        const auto s = borg::body::to_string(st);
+        const auto m = conn.message();
+        say("t=%6.1f s  link     %.*s: %.*s\n", conn.now() - origin, static_cast<int>(s.size()), s.data(),
+            static_cast<int>(m.size()), m.data());
+    }
+} watch;
+
+/// Perception from SIPs only: the pose is the odometry from the start pose;
+/// the cup is held when the paddles are closed with something in the inner beam.
+void perceive(executive::memory_type& m, double t) {
+    const auto x = m.value(robot::mem::robot_x);
+    const auto y = m.value(robot::mem::robot_y);
+    const auto th = m.value(robot::mem::robot_th);
+    if (!x || !y || !th) return;
+    const double c = std::cos(start.th), s = std::sin(start.th);
+    const vec2 p{start.x + c * *x - s * *y, start.y + s * *x + c * *y};
+    m.write(robot::mem::pose_x, p.x, t);
+    m.write(robot::mem::pose_y, p.y, t);
+    m.write(robot::mem::pose_th, wrap(start.th + *th), t);
+    for (std::size_t i = 0; i != location_at.size(); ++i) {
+        if (std::hypot(location_at[i].x - p.x, location_at[i].y - p.y) < 0.2)
+            m.write(robot::mem::locations, static_cast<robot::location>(i), t);
+    }
+    const auto beam = m.value(robot::mem::gripper_beam);
+    const auto closed = m.value(robot::mem::gripper_closed);
+    m.write(robot::mem::cup_holding, beam.value_or(false) && closed.value_or(false), t);
+}
+
+/// Updates the body at every wake-up for `s` seconds (the robot is told what it was last asked).
+void settle(double s) {
+    const double until = ctl.now() + s;
+    while (ctl.now() < until) {
+        ctl.update(exec.memory());
+        watch();
+        board::wait_for_interrupt();
+    }
+}
+
+void print_stats(double task_seconds) {
+    const auto& d = conn.decoder_stats();
+    const auto& c = conn.stats();
+    const auto serial = board::serial_stats();
+    say("link stats: %llu packets, bad checksums %llu, bad lengths %llu, resyncs %llu, unreadable SIPs %llu, "
+        "SIP losses %llu, motor stops %llu; serial: %lu bytes in (%lu dropped), %lu out\n",
+        static_cast<unsigned long long>(d.packets), static_cast<unsigned long long>(d.bad_checksum),
+        static_cast<unsigned long long>(d.bad_length), static_cast<unsigned long long>(d.dropped()),
+        static_cast<unsigned long long>(c.bad_sips), static_cast<unsigned long long>(c.sip_losses),
+        static_cast<unsigned long long>(c.motor_stops), static_cast<unsigned long>(serial.rx_bytes),
+        static_cast<unsigned long>(serial.rx_dropped), static_cast<unsigned long>(serial.tx_bytes));
+    const double all = static_cast<double>(board::cycles());
+    say("board: %.1f s since boot, the task %.1f s; the core busy %.1f %% of the time (%llu of %llu cycles at %lu Hz)\n",
+        board::now(), task_seconds, all > 0 ? 100.0 * (all - static_cast<double>(board::idle_cycles())) / all : 0.0,
+        static_cast<unsigned long long>(board::cycles() - board::idle_cycles()),
+        static_cast<unsigned long long>(board::cycles()), static_cast<unsigned long>(board::core_clock_hz()));
+}
+
+}  // namespace
+
+int main() {
+    board::init();
+    origin = board::now();
+    say("robot: fetch_cup on the Pioneer on %.*s; the pose from odometry from the start pose (%.2f, %.2f), the cup "
+        "from the gripper's beams\n",
+        static_cast<int>(board::serial_name().size()), board::serial_name().data(), start.x, start.y);
+    const bool connected = conn.connect();
+    watch();
+    if (!connected) {
+        const auto e = conn.error();
+        say("\nFAILED: cannot connect: %.*s\n", static_cast<int>(e.size()), e.data());
+        return 2;
+    }
+
+    constexpr double limit = 300.0;
+    const double begin = ctl.now();
+    double last_tick = begin - 1;
+    bool lost = false, timed_out = false;
+    exec.start({});
+    for (;;) {
+        board::wait_for_interrupt();
+        const std::size_t sips = ctl.update(exec.memory());
+        watch();
+        if (conn.status() != borg::body::link_status::connected) {
+            exec.stop();  // the robot is gone: stop every behavior (the connection has sent STOP)
+            lost = true;
+            break;
+        }
+        const double t = ctl.now();
+        if (!((sips != 0 && t - last_tick >= 0.05) || t - last_tick >= 0.15)) continue;
+        last_tick = t;
+        perceive(exec.memory(), t);
+        exec.tick(t);
+        if (exec.failed()) {
+            exec.stop();
+            break;
+        }
+        if (exec.status() != borg::status::running) break;
+        if (t - begin >= limit) {
+            say("t=%6.1f s  giving up after %.0f s\n", t - origin, limit);
+            exec.stop();
+            timed_out = true;
+            break;
+        }
+    }
+    const double task_seconds = ctl.now() - begin;
+
+    if (lost) {
+        const auto s = borg::body::to_string(conn.status());
+        const auto m = conn.message();
+        say("\nFAILED: the link to the robot is %.*s: %.*s\n", static_cast<int>(s.size()), s.data(),
+            static_cast<int>(m.size()), m.data());
+        print_stats(task_seconds);
+        conn.disconnect();  // ENABLE 0 and CLOSE; no motion
+        return 3;
+    }
+    ctl.pioneer(0).stop();
+    settle(0.5);
+    const auto x = exec.memory().value(robot::mem::pose_x);
+    const auto y = exec.memory().value(robot::mem::pose_y);
+    const auto held = exec.memory().value(robot::mem::cup_holding);
+    const double off = x && y ? std::hypot(*x - kitchen.x, *y - kitchen.y) : 1e9;
+    const bool ok = !timed_out && exec.status() == borg::status::finished && off < 0.6;
+    say("\n%s after %llu ticks, %.1f s: the robot is at (%.2f, %.2f) (odometry), %.2f m from the kitchen (%.2f, %.2f), "
+        "the cup %s\n",
+        ok ? "DONE" : "FAILED", static_cast<unsigned long long>(exec.ticks()), task_seconds, x.value_or(0),
+        y.value_or(0), off, kitchen.x, kitchen.y, held.value_or(false) ? "in the gripper" : "not in the gripper");
+    for (const auto& reason : exec.reasons()) {
+        const auto r = std::string_view{reason.text};
+        say("  fetch_cup failed: %.*s\n", static_cast<int>(r.size()), r.data());
+    }
+    print_stats(task_seconds);
+    conn.disconnect();
+    return ok ? 0 : 1;
+}
