@@ -11,10 +11,17 @@
 #         -DBORG_GEN=<host build>/generator/borg-gen \
 #         -DBORG_INCLUDE_DIR=<repo>/include \
 #         -DBORG_CONFIG=<repo>/config/behaviors.config
-#   cmake --build build-fw                     # firmware.elf
+#   cmake --build build-fw                     # firmware.elf and robot.elf
 #   cmake --build build-fw --target heap_probe # must fail: the heap guard works
 #
-# tests/firmware runs exactly this and checks the sizes (ctest -L firmware).
+# robot.elf is the fetch-the-cup firmware (robot/, on the board layer board/
+# for QEMU's mps2-an386), its header generated from robot/behaviors.config
+# and config/pioneer.config (BORG_ROBOT_CONFIG, BORG_PIONEER_CONFIG; by
+# default those of this tree); scripts/firmware builds it and runs it on QEMU
+# against pioneer-sim.
+#
+# tests/firmware runs exactly this and checks the sizes, then runs robot.elf
+# on QEMU (ctest -L firmware).
 cmake_minimum_required(VERSION 3.25)
 project(borg_firmware LANGUAGES CXX)
 

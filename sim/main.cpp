@@ -3,7 +3,7 @@
 //   pioneer-sim [--port 8101] [--bind 127.0.0.1] [--pty PATH] [--world FILE] [--cycle-ms 100] [--seed N]
 //               [--handshake-timeout 5] [--idle-timeout 10] [--output-timeout 3]
 //               [--noise FRACTION] [--noise-in FRACTION] [--noise-seed 1]
-//               [--log-commands] [--log-sips] [--verbose]
+//               [--log-commands] [--log-sips] [--verbose] [--report-on-exit]
 //
 // ARIA connects to it as to a robot (`-remoteHost 127.0.0.1 -remoteRobotTcpPort 8101`), and so does
 // borg's own client. One client at a time; the next may connect when it leaves. No client can hold
@@ -31,7 +31,9 @@
 // watchdog) on stdout, one line each, with the seconds since start, flushed at once.
 // --log-commands adds a line for every command read, PULSE included ("[   t.ttt] <- NAME value");
 // --verbose adds the handshake steps and the commands but PULSE; --log-sips a line for every SIP
-// ("[   t.ttt] -> SIP <n>", n from 1 in each session). SIGINT or SIGTERM stop it cleanly (exit
+// ("[   t.ttt] -> SIP <n>", n from 1 in each session); --report-on-exit, once stopped, a line for the
+// robot's true pose ("report: robot at x X m, y Y m, heading H deg") and one for each object
+// ("report: object cup at x X m, y Y m, held" or "not held"). SIGINT or SIGTERM stop it cleanly (exit
 // status 0). Bad arguments, an unreadable or wrong world file, an address that cannot be bound or
 // a pty path that cannot be used stop it with a message on stderr (exit status 2 for arguments,
 // 1 otherwise).
@@ -190,6 +192,7 @@ int main(int argc, char** argv) {
     std::uint64_t seed = 0;
     bool verbose = false;
     bool log_commands = false;
+    bool report_on_exit = false;
     sim::session_options session;
     auto* port_opt = app.add_option("--port", port, "TCP port to listen on (0: any free port)")
         ->capture_default_str()
@@ -241,6 +244,8 @@ int main(int argc, char** argv) {
     app.add_option("--noise-seed", session.noise_seed, "seed of --noise and --noise-in")->capture_default_str();
     app.add_flag("--log-commands", log_commands, "print every command received, PULSE included");
     app.add_flag("--log-sips", session.log_sips, "print a line for every SIP sent");
+    app.add_flag("--report-on-exit", report_on_exit,
+                 "at exit, print the robot's true pose and each object's position and whether it is held");
     app.add_flag("--verbose,-v", verbose, "print every handshake step and every command received but PULSE");
     try {
         app.parse(argc, argv);
@@ -347,5 +352,16 @@ int main(int argc, char** argv) {
         pty->close();
     }
     say("stopped");
+    if (report_on_exit) {
+        const auto& p = bot->true_pose();
+        say(fmt::format("report: robot at x {:.3f} m, y {:.3f} m, heading {:.1f} deg", p.x, p.y,
+                        p.th * sim::rad_to_deg));
+        const auto objects = world.objects();
+        for (std::size_t i = 0; i != objects.size(); ++i) {
+            const auto at = bot->object_position(i);
+            say(fmt::format("report: object {} at x {:.3f} m, y {:.3f} m, {}", objects[i].name.view(), at.x, at.y,
+                            bot->held_object() == static_cast<int>(i) ? "held" : "not held"));
+        }
+    }
     return status;
 }

@@ -23,7 +23,8 @@
 // within 0.6 m of it), 1 the task failed (or 300 s passed), 2 the handshake
 // failed, 3 the link was lost during the task (no SIP for 2 s: the
 // connection sent STOP, VEL 0 and RVEL 0, and nothing but ENABLE 0 and
-// CLOSE follows). No heap, no exceptions, no RTTI; every object is static.
+// CLOSE follows; the last line says how many motion commands went out
+// after the stop: none). No heap, no exceptions, no RTTI; every object is static.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -390,6 +391,15 @@ void perceive(executive::memory_type& m, double t) {
     m.write(robot::mem::cup_holding, beam.value_or(false) && closed.value_or(false), t);
 }
 
+/// Motion commands sent so far (VEL, RVEL, VEL2, MOVE, ROTATE, HEAD, DHEAD, DCHEAD).
+std::uint64_t motion_commands() {
+    using c = borg::body::arcos::command;
+    std::uint64_t n = 0;
+    for (const c k : {c::vel, c::rvel, c::vel2, c::move, c::rotate, c::head, c::dhead, c::dchead})
+        n += conn.stats().sent_of(k);
+    return n;
+}
+
 /// Updates the body at every wake-up for `s` seconds (the robot is told what it was last asked).
 void settle(double s) {
     const double until = ctl.now() + s;
@@ -472,8 +482,11 @@ int main() {
         const auto m = conn.message();
         say("\nFAILED: the link to the robot is %.*s: %.*s\n", static_cast<int>(s.size()), s.data(),
             static_cast<int>(m.size()), m.data());
+        const std::uint64_t motion_at_loss = motion_commands();  // the connection's STOP, VEL 0, RVEL 0 included
         print_stats(task_seconds);
         conn.disconnect();  // ENABLE 0 and CLOSE; no motion
+        say("t=%6.1f s  exit 3: %llu motion commands sent after the stop\n", board::now() - origin,
+            static_cast<unsigned long long>(motion_commands() - motion_at_loss));
         return 3;
     }
     ctl.pioneer(0).stop();

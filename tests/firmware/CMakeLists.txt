@@ -41,3 +41,27 @@ add_test(NAME firmware_footprint
     -DSTATE_LIMIT=${BORG_FIRMWARE_STATE_LIMIT}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware_footprint.cmake)
 set_tests_properties(firmware_footprint PROPERTIES LABELS firmware TIMEOUT 900)
+
+# firmware.qemu_task, firmware.qemu_noise, firmware.qemu_sim_gone: robot.elf (built by
+# firmware_footprint's build, the fixture firmware_build) on QEMU's mps2-an386 against
+# pioneer-sim over TCP, run by qemu_run.py (see its top): the task done as the simulator
+# reports it, the same on a noisy line, and a simulator killed mid-run.
+find_program(BORG_QEMU_SYSTEM_ARM qemu-system-arm)
+find_package(Python3 COMPONENTS Interpreter)
+if(NOT BORG_QEMU_SYSTEM_ARM OR NOT Python3_Interpreter_FOUND)
+  message(STATUS "borg: the firmware tests on QEMU (firmware.qemu_*) are not built: qemu-system-arm or python3 "
+                 "was not found (Debian: qemu-system-arm python3, see scripts/setup)")
+  return()
+endif()
+set_tests_properties(firmware_footprint PROPERTIES FIXTURES_SETUP firmware_build)
+foreach(case task noise sim_gone)
+  add_test(NAME firmware.qemu_${case}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_run.py --case ${case}
+      --sim $<TARGET_FILE:pioneer-sim>
+      --world ${PROJECT_SOURCE_DIR}/sim/worlds/apartment.world
+      --qemu ${BORG_QEMU_SYSTEM_ARM}
+      --elf ${CMAKE_CURRENT_BINARY_DIR}/build/robot.elf
+      --timeout 300)
+  set_tests_properties(firmware.qemu_${case} PROPERTIES LABELS firmware TIMEOUT 420
+    FIXTURES_REQUIRED firmware_build)
+endforeach()
