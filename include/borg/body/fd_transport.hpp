@@ -62,7 +62,11 @@ public:
             const auto r = Ops::read(fd_, out, n);
             if (r > 0) return static_cast<std::size_t>(r);
             if (r == 0) {
-                if (Ops::zero_is_eof) fail("the connection was closed by the peer");
+                if constexpr (Ops::zero_is_eof) {
+                    fail("the connection was closed by the peer");
+                } else if constexpr (requires { Ops::hung_up(fd_); }) {
+                    if (Ops::hung_up(fd_)) fail("the line hung up");
+                }
                 return 0;
             }
             if (errno == EINTR) continue;

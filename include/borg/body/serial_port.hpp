@@ -7,10 +7,13 @@
 // or hardware flow control, the modem lines ignored (CLOCAL), 8 data bits,
 // no parity, one stop bit. Reads and writes never block. Baud rates: 9600,
 // 19200, 38400, 57600, 115200 (the ones ARCOS's HOSTBAUD knows), and 1200,
-// 2400, 4800, 230400 for other devices. Pioneers start at 9600.
+// 2400, 4800, 230400 for other devices. Pioneers start at 9600. A line that
+// hangs up (the other side of a pseudo-terminal closed, a USB adapter
+// unplugged) closes the transport at the next read.
 #pragma once
 
 #include <fcntl.h>
+#include <poll.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -29,6 +32,12 @@ namespace detail {
 struct tty_ops {
     static constexpr bool zero_is_eof = false;  // a tty with VMIN 0 says "nothing now" with 0
     static ssize_t read(int fd, std::uint8_t* out, std::size_t n) noexcept { return ::read(fd, out, n); }
+    /// After a read of 0: whether the line hung up (a pseudo-terminal's other
+    /// side closed, a USB adapter unplugged) rather than having nothing now.
+    static bool hung_up(int fd) noexcept {
+        pollfd p{fd, POLLIN, 0};
+        return ::poll(&p, 1, 0) > 0 && (p.revents & (POLLHUP | POLLERR | POLLNVAL)) != 0;
+    }
     static ssize_t write(int fd, const std::uint8_t* in, std::size_t n) noexcept { return ::write(fd, in, n); }
     static void before_close(int fd) noexcept {
         // Let what was written go out, but never wait long for it.
