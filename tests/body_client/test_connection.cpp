@@ -99,6 +99,9 @@ TEST_CASE("connection: the handshake with the simulated Pioneer, then SIPs") {
     CHECK(r.log.all[2].number == 2);
     CHECK(r.log.all[3].number == 1);
     CHECK(r.log.all[3].state == sim::server_state::ready);
+    CHECK(r.log.all[3].has_int);  // OPEN 1, as ARIA sends it: a bare OPEN is the bytes of SYNC1
+    CHECK(r.log.all[3].value == 1);
+    CHECK(r.log.all[3].at - r.log.all[2].at == doctest::Approx(0.1).epsilon(0.15));  // one cycle after SYNC2
     CHECK(r.log.all[4].number == static_cast<std::uint8_t>(arcos::command::config));
     CHECK(r.log.count(arcos::command::enable) == 0);  // not asked for
 
@@ -184,7 +187,7 @@ TEST_CASE("connection: a wrong reply starts the handshake again from SYNC0") {
     CHECK(c.robot_name() == "robbie");
     // SYNC0 SYNC1 (wrong reply) SYNC0 SYNC1 SYNC2 OPEN
     CHECK(peer.commands == std::vector<std::uint8_t>{0, 1, 0, 1, 2, 1});
-    CHECK(t < 0.1);  // no timeout was needed
+    CHECK(t < 0.2);  // no timeout was needed: only open_delay (0.1 s) before OPEN
 }
 
 TEST_CASE("connection: the subclass picks the parameters; an unknown one is refused") {
@@ -229,7 +232,7 @@ TEST_CASE("connection: no CONFIG reply: connected after config_timeout all the s
     body::pioneer_connection c{body::in_process_link{peer, "scripted"}, body::manual_clock{&t}};
     REQUIRE(connect_on_sim_time(c, t));
     CHECK_FALSE(c.config().has_value());
-    CHECK(t == doctest::Approx(1.0).epsilon(0.02));
+    CHECK(t == doctest::Approx(1.1).epsilon(0.02));  // open_delay, then config_timeout
     const auto configs = c.stats().sent_of(arcos::command::config);
     CHECK(configs >= 4);  // every 0.2 s for 1 s
     CHECK(configs <= 6);

@@ -307,7 +307,7 @@ TEST_CASE("hostile: only malformed CONFIG packets in the handshake: connected wi
     CHECK_FALSE(r.conn.config().has_value());
     CHECK(r.conn.stats().bad_configs >= 4);  // each CONFIG request got one
     CHECK(r.message().rfind("connected to fake robot: robbie (Pioneer p3dx-sh); no readable CONFIG (", 0) == 0);
-    CHECK(r.t == doctest::Approx(1.0).epsilon(0.05));  // config_timeout
+    CHECK(r.t == doctest::Approx(1.1).epsilon(0.05));  // open_delay, then config_timeout
     r.check_bounded();
 }
 

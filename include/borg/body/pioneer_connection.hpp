@@ -37,7 +37,10 @@
 //   robot_subclass() and every message hold them escaped by
 //   arcos::escape_text() (control bytes and invalid UTF-8 as \xNN), so a
 //   terminal escape sequence in a name is shown, never acted on.
-// - OPEN; then, with `request_config`, CONFIG every 0.2 s until the 0x20
+// - `open_delay` (0.1 s, one robot cycle) after the SYNC2 reply, OPEN 1 as
+//   ARIA sends it (with its argument: a bare OPEN is byte for byte SYNC1,
+//   which a robot still in its handshake would take for one); then, with
+//   `request_config`, CONFIG every 0.2 s until the 0x20
 //   packet comes or 1 s passed; then connected, and with `enable_motors`
 //   ENABLE 1. A CONFIG packet that parse_config() cannot read never
 //   replaces a good one: it is counted (stats().bad_configs) and said once
@@ -107,6 +110,7 @@ struct connection_options {
     bool request_config = true;      // ask for the CONFIG packet after OPEN
     seconds config_interval = 0.2;   // CONFIG re-sent this often ...
     seconds config_timeout = 1.0;    // ... until this long after OPEN
+    seconds open_delay = 0.1;        // after the SYNC2 reply, OPEN this much later (one robot cycle, as ARIA waits)
     bool enable_motors = false;      // ENABLE 1 once connected
     seconds sip_timeout = 2.0;       // no SIP this long: sip_lost, motors stopped
     /// The parameters for a subclass find_params does not know (nullptr: refuse the robot).
@@ -138,7 +142,7 @@ enum class link_status : std::uint8_t {
 }
 
 /// Where the handshake is.
-enum class handshake_phase : std::uint8_t { none, sync0, sync1, sync2, closing, config, done };
+enum class handshake_phase : std::uint8_t { none, sync0, sync1, sync2, opening, closing, config, done };
 
 /// What the robot's SIPs said, in SI units.
 struct pioneer_state {
@@ -511,7 +515,8 @@ private:
             case handshake_phase::sync0:
             case handshake_phase::sync1:
             case handshake_phase::sync2: on_handshake_packet(p); return;
-            case handshake_phase::closing: return;  // what a left-open robot still sends
+            case handshake_phase::opening:
+            case handshake_phase::closing: return;  // before OPEN: what the robot still sends
             case handshake_phase::config:
             case handshake_phase::done: on_session_packet(p); return;
             case handshake_phase::none: return;
@@ -587,7 +592,15 @@ private:
             return;
         }
         state_.params = params_;
-        send(arcos::cmd::open());
+        phase_ = handshake_phase::opening;
+        phase_deadline_ = now_ + opt_.open_delay;
+        if (opt_.open_delay <= 0) open_session();
+    }
+
+    /// OPEN 1 (with its argument, as ARIA sends it: a bare OPEN is the same
+    /// bytes as SYNC1), then CONFIG.
+    void open_session() noexcept {
+        send(arcos::command_packet(arcos::command::open, 1));
         if (opt_.request_config) {
             phase_ = handshake_phase::config;
             send(arcos::cmd::config());
@@ -691,6 +704,9 @@ private:
                         }
                         send_sync(0, now);
                     }
+                    return;
+                case handshake_phase::opening:
+                    if (now >= phase_deadline_) open_session();
                     return;
                 case handshake_phase::closing:
                     if (now >= phase_deadline_) {
