@@ -140,6 +140,7 @@ set(BORG_ROBOT_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/robot/behaviors.config" CACHE
 set(BORG_PIONEER_CONFIG "${CMAKE_CURRENT_SOURCE_DIR}/../config/pioneer.config" CACHE FILEPATH
     "the Pioneer's memory keys: <repo>/config/pioneer.config")
 option(BORG_FIRMWARE_SEMIHOSTING "robot.elf: console and exit status by semihosting (QEMU; off on a core without a debugger)" ON)
+option(BORG_FIRMWARE_MEASURE "robot.elf: count the core clock per control cycle (update, perception, tick) and print the counts and the stack's high-water mark at exit (firmware/measure.hpp; benchmarks/firmware_measure.py)" OFF)
 foreach(f IN ITEMS "${BORG_ROBOT_CONFIG}" "${BORG_PIONEER_CONFIG}")
   if(NOT EXISTS "${f}")
     message(FATAL_ERROR "borg firmware: ${f} does not exist (BORG_ROBOT_CONFIG, BORG_PIONEER_CONFIG)")
@@ -159,7 +160,8 @@ set(board_linker_script "${CMAKE_CURRENT_SOURCE_DIR}/board/mps2_an386.ld")
 add_executable(robot robot/main.cpp board/mps2_an386.cpp format.cpp "${robot_generated_header}")
 target_include_directories(robot PRIVATE "${robot_generated_dir}" "${CMAKE_CURRENT_SOURCE_DIR}" "${BORG_INCLUDE_DIR}")
 target_compile_options(robot PRIVATE ${firmware_compile_options} -idirafter "${BORG_BOOST_INCLUDE_DIR}")
-target_compile_definitions(robot PRIVATE BORG_BOARD_SEMIHOSTING=$<BOOL:${BORG_FIRMWARE_SEMIHOSTING}>)
+target_compile_definitions(robot PRIVATE BORG_BOARD_SEMIHOSTING=$<BOOL:${BORG_FIRMWARE_SEMIHOSTING}>
+  BORG_FIRMWARE_MEASURE=$<BOOL:${BORG_FIRMWARE_MEASURE}>)
 target_link_options(robot PRIVATE
   --specs=nano.specs --specs=nosys.specs -nostartfiles
   -T${board_linker_script}

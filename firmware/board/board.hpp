@@ -29,6 +29,9 @@
 //   (bounded, 100 ms), so the last commands reach the robot.
 // - cycles() counts the core clock since init() (from SysTick; for
 //   measurement only), idle_cycles() the part spent in wait_for_interrupt().
+// - The start-up code paints the free stack (the RAM between .bss and the
+//   stack pointer) with a pattern; stack_high_water() scans it and says how
+//   many bytes of stack were used at most since reset, of stack_capacity().
 // Semihosting (console and exit on QEMU) halts a real core that has no
 // debugger attached: it is behind one switch, BORG_BOARD_SEMIHOSTING
 // (CMake option BORG_FIRMWARE_SEMIHOSTING), and only in the board's file.
@@ -59,6 +62,10 @@ void init() noexcept;
 [[nodiscard]] std::uint64_t idle_cycles() noexcept;
 /// The core clock, Hz.
 [[nodiscard]] std::uint32_t core_clock_hz() noexcept;
+
+/// The most bytes of stack used since reset (the painted stack scanned), and the bytes the stack may use.
+[[nodiscard]] std::size_t stack_high_water() noexcept;
+[[nodiscard]] std::size_t stack_capacity() noexcept;
 
 /// Takes up to n received bytes out of the receive ring; 0 when none came.
 [[nodiscard]] std::size_t serial_read(std::uint8_t* out, std::size_t n) noexcept;

@@ -73,6 +73,8 @@ constexpr reg<0xE000E014u> syst_rvr{};
 constexpr reg<0xE000E018u> syst_cvr{};
 constexpr reg<0xE000E100u> nvic_iser0{};
 constexpr reg<0xE000ED88u> scb_cpacr{};
+constexpr reg<0xE000ED04u> scb_icsr{};
+constexpr std::uint32_t icsr_pendstset = 1u << 26;  // the SysTick exception is pending
 constexpr reg<0xE000ED20u> scb_shpr3{};
 
 // CMSDK APB UART0.
@@ -107,6 +109,9 @@ std::atomic<std::uint32_t> milliseconds{0};
 std::uint64_t idle{0};
 
 constexpr std::uint32_t mask = board::serial_capacity - 1;
+
+// What Reset_Handler writes over the free stack (any word the program wrote since is not it, but by chance).
+constexpr std::uint32_t stack_paint = 0x57AC57ACu;
 
 inline std::uint32_t irq_save() {
     std::uint32_t primask;
@@ -171,6 +176,11 @@ struct vector_table {
 extern "C" void Reset_Handler() {
     for (std::uint32_t *src = &_sidata, *dst = &_sdata; dst < &_edata;) *dst++ = *src++;
     for (std::uint32_t* dst = &_sbss; dst < &_ebss;) *dst++ = 0;
+    // The stack's free part painted, for stack_high_water(): from the end of
+    // .bss up to 64 bytes below this function's frame (no call in this loop).
+    std::uint32_t* sp = nullptr;
+    __asm volatile("mov %0, sp" : "=r"(sp));
+    for (std::uint32_t* dst = &_ebss; dst < sp - 16;) *dst++ = stack_paint;
     // CP10 and CP11 (the FPU), before any float instruction.
     scb_cpacr = scb_cpacr | (0xFu << 20);
     __asm volatile("dsb\n\tisb" ::: "memory");
@@ -235,15 +245,41 @@ double now() noexcept {
 
 std::uint64_t cycles() noexcept {
     std::uint32_t ms = 0, value = 0;
-    for (;;) {  // a SysTick between the two reads of the count: read again
+    bool pending = false;
+    for (;;) {  // a SysTick handler between the two reads of the count: read again
         ms = milliseconds.load(std::memory_order_relaxed);
         value = syst_cvr;
+        pending = (scb_icsr & icsr_pendstset) != 0;
         if (milliseconds.load(std::memory_order_relaxed) == ms) break;
     }
-    return static_cast<std::uint64_t>(ms) * (systick_reload + 1) + (systick_reload - value);
+    // The counter reloaded but its interrupt was not taken yet (it is pending:
+    // masked, or not yet taken after the reload): that millisecond is not in
+    // `milliseconds`. Without this, a reading just after the reload would be a
+    // millisecond early: time would go back. A pending interrupt with a value
+    // near zero was raised after the read of the value.
+    if (pending && value > systick_reload / 2) ++ms;
+    // Never back: QEMU under -icount still shows a reading a millisecond
+    // early a few times a run (a reload not yet visible as pending).
+    static std::uint64_t last = 0;
+    std::uint64_t c = static_cast<std::uint64_t>(ms) * (systick_reload + 1) + (systick_reload - value);
+    const std::uint32_t s = irq_save();
+    if (c < last) c = last;
+    last = c;
+    irq_restore(s);
+    return c;
 }
 
 std::uint64_t idle_cycles() noexcept { return idle; }
+
+std::size_t stack_high_water() noexcept {
+    const std::uint32_t* p = &_ebss;
+    while (p < &_estack && *p == stack_paint) ++p;
+    return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(&_estack) - reinterpret_cast<std::uintptr_t>(p));
+}
+
+std::size_t stack_capacity() noexcept {
+    return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(&_estack) - reinterpret_cast<std::uintptr_t>(&_ebss));
+}
 
 std::uint32_t core_clock_hz() noexcept { return core_hz; }
 

@@ -41,6 +41,7 @@
 #include <borg/executive.hpp>
 
 #include "board/board.hpp"
+#include "measure.hpp"
 #include "uart_transport.hpp"
 
 using namespace borg::body::actions;
@@ -324,30 +325,39 @@ double origin = 0;  // board time when the program started: every line's t= is f
 
 /// One line per behavior event.
 struct printer {
-    void on_event(const borg::trace_event& e) {
-        const double at = e.at - origin > 0 ? e.at - origin : 0.0;
-        const auto n = static_cast<int>(e.name.size());
-        switch (e.kind) {
-            case borg::trace_event::start:
-                say("t=%6.1f s  start    %-16.*s %.*s with %.*s%s%.*s\n", at, n, e.name.data(),
-                    static_cast<int>(e.behavior.size()), e.behavior.data(), static_cast<int>(e.implementation.size()),
-                    e.implementation.data(), e.detail.empty() ? "" : " : ", static_cast<int>(e.detail.size()),
-                    e.detail.data());
-                break;
-            case borg::trace_event::finish: say("t=%6.1f s  finish   %.*s\n", at, n, e.name.data()); break;
-            case borg::trace_event::stop:
-                say("t=%6.1f s  stop     %-16.*s (%.*s)\n", at, n, e.name.data(), static_cast<int>(e.detail.size()),
-                    e.detail.data());
-                break;
-            default: {
-                const auto k = borg::to_string(e.kind);
-                say("t=%6.1f s  %-8.*s %-16.*s %.*s\n", at, static_cast<int>(k.size()), k.data(), n, e.name.data(),
-                    static_cast<int>(e.detail.size()), e.detail.data());
-                break;
-            }
+    void on_event(const borg::trace_event& e);
+};
+
+void print_event(const borg::trace_event& e) {
+    const double at = e.at - origin > 0 ? e.at - origin : 0.0;
+    const auto n = static_cast<int>(e.name.size());
+    switch (e.kind) {
+        case borg::trace_event::start:
+            say("t=%6.1f s  start    %-16.*s %.*s with %.*s%s%.*s\n", at, n, e.name.data(),
+                static_cast<int>(e.behavior.size()), e.behavior.data(), static_cast<int>(e.implementation.size()),
+                e.implementation.data(), e.detail.empty() ? "" : " : ", static_cast<int>(e.detail.size()),
+                e.detail.data());
+            break;
+        case borg::trace_event::finish: say("t=%6.1f s  finish   %.*s\n", at, n, e.name.data()); break;
+        case borg::trace_event::stop:
+            say("t=%6.1f s  stop     %-16.*s (%.*s)\n", at, n, e.name.data(), static_cast<int>(e.detail.size()),
+                e.detail.data());
+            break;
+        default: {
+            const auto k = borg::to_string(e.kind);
+            say("t=%6.1f s  %-8.*s %-16.*s %.*s\n", at, static_cast<int>(k.size()), k.data(), n, e.name.data(),
+                static_cast<int>(e.detail.size()), e.detail.data());
+            break;
         }
     }
-};
+}
+
+/// Counts per control cycle (BORG_FIRMWARE_MEASURE=1; nothing otherwise): firmware/measure.hpp.
+firmware::cycle_meter<BORG_FIRMWARE_MEASURE != 0> meter;
+
+void printer::on_event(const borg::trace_event& e) {
+    meter.time(firmware::part::trace, [&] { print_event(e); });
+}
 
 using executive = borg::executive<robot::fetch_cup, robot_body, printer>;
 
@@ -426,6 +436,7 @@ void print_stats(double task_seconds) {
         board::now(), task_seconds, all > 0 ? 100.0 * (all - static_cast<double>(board::idle_cycles())) / all : 0.0,
         static_cast<unsigned long long>(board::cycles() - board::idle_cycles()),
         static_cast<unsigned long long>(board::cycles()), static_cast<unsigned long>(board::core_clock_hz()));
+    meter.report(say);
 }
 
 }  // namespace
@@ -449,9 +460,11 @@ int main() {
     double last_tick = begin - 1;
     bool lost = false, timed_out = false;
     exec.start({});
+    meter.start();
     for (;;) {
         board::wait_for_interrupt();
-        const std::size_t sips = ctl.update(exec.memory());
+        std::size_t sips = 0;
+        meter.time_update([&] { return sips = ctl.update(exec.memory()); });
         watch();
         if (conn.status() != borg::body::link_status::connected) {
             exec.stop();  // the robot is gone: stop every behavior (the connection has sent STOP)
@@ -461,8 +474,9 @@ int main() {
         const double t = ctl.now();
         if (!((sips != 0 && t - last_tick >= 0.05) || t - last_tick >= 0.15)) continue;
         last_tick = t;
-        perceive(exec.memory(), t);
-        exec.tick(t);
+        meter.time(firmware::part::perceive, [&] { perceive(exec.memory(), t); });
+        meter.time(firmware::part::tick, [&] { exec.tick(t); });
+        meter.end_cycle(t);
         if (exec.failed()) {
             exec.stop();
             break;

@@ -65,3 +65,33 @@ foreach(case task noise sim_gone)
   set_tests_properties(firmware.qemu_${case} PROPERTIES LABELS firmware TIMEOUT 420
     FIXTURES_REQUIRED firmware_build)
 endforeach()
+
+# firmware.measure: robot.elf built again with -DBORG_FIRMWARE_MEASURE=ON (its own sub-build,
+# the fixture firmware_measure_build) and run on QEMU under -icount shift=0,sleep=on against
+# pioneer-sim by benchmarks/firmware_measure.py --check: the task done, and the targets of
+# benchmarks/README.md met (the worst control cycle, borg's flash and RAM, no heap). The counts
+# are instructions, deterministic but for what the real-time simulator sends when.
+add_test(NAME firmware.measure_build
+  COMMAND ${CMAKE_COMMAND}
+    -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/firmware
+    -DBINARY_DIR=${CMAKE_CURRENT_BINARY_DIR}/build-measure
+    -DTOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/toolchains/arm-none-eabi.cmake
+    -DARM_NONE_EABI_ROOT=${arm_root}
+    -DBORG_GEN=$<TARGET_FILE:borg-gen>
+    -DBORG_INCLUDE_DIR=${PROJECT_SOURCE_DIR}/include
+    -DBORG_CONFIG=${PROJECT_SOURCE_DIR}/config/behaviors.config
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/firmware_measure_build.cmake)
+set_tests_properties(firmware.measure_build PROPERTIES LABELS firmware TIMEOUT 600
+  FIXTURES_SETUP firmware_measure_build)
+add_test(NAME firmware.measure
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/benchmarks/firmware_measure.py --check
+    --sim $<TARGET_FILE:pioneer-sim>
+    --world ${PROJECT_SOURCE_DIR}/sim/worlds/apartment.world
+    --qemu ${BORG_QEMU_SYSTEM_ARM}
+    --elf ${CMAKE_CURRENT_BINARY_DIR}/build-measure/robot.elf
+    --nm ${BORG_ARM_NONE_EABI_NM} --size ${BORG_ARM_NONE_EABI_SIZE}
+    --timeout 300)
+set_tests_properties(firmware.measure PROPERTIES LABELS firmware TIMEOUT 420
+  FIXTURES_REQUIRED firmware_measure_build)

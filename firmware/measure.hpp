@@ -1,0 +1,173 @@
+// firmware/measure.hpp - what a control cycle of the firmware costs, in
+// counts of the board's core clock (board::cycles()), for the benchmark
+// benchmarks/firmware_measure.py.
+//
+//   firmware::cycle_meter<BORG_FIRMWARE_MEASURE> meter;
+//   meter.start();                                          // before the loop
+//   for (;;) {
+//       board::wait_for_interrupt();
+//       std::size_t sips = 0;
+//       meter.time_update([&] { return sips = ctl.update(memory); });
+//       if (!time_to_tick) continue;
+//       meter.time(firmware::part::perceive, [&] { perceive(memory, t); });
+//       meter.time(firmware::part::tick, [&] { exec.tick(t); });  // the printer's on_event: part::trace
+//       meter.end_cycle(t);                                 // one control cycle
+//   }
+//   meter.report(say);                                      // "measure: ..." lines
+//
+// A control cycle is everything from the end of one tick to the end of the
+// next. Its parts, each kept as count, mean and maximum per cycle:
+// - protocol: the body's update that decoded a SIP and the update right
+//   after it, which sends the cycle's commands (body_controller sends them
+//   in the update after the SIP's);
+// - polls: the body's other updates, one at every wake-up (bytes as they
+//   arrive, the link's timers);
+// - perceive; tick (exec.tick, with the trace lines its printer writes);
+//   trace (the printer's on_event inside the tick: formatting and the
+//   console); graph = tick - trace, the behavior graph alone; control =
+//   graph + protocol, the control cycle's own work;
+// - busy: the cycle's core clock not spent waiting for an interrupt (all of
+//   the above, the loop, the interrupt handlers that ran outside the wait,
+//   the meter's own clock reads: about 30 instructions each).
+// An interrupt that comes during a part is counted in that part. The meter
+// also keeps the largest single update that decoded a SIP and the largest
+// other one, and counts the times the clock went back (board::now() must
+// be monotonic: anything but 0 is a fault of the board).
+//
+// The counts come from SysTick (the current value plus the milliseconds), so
+// their resolution is one count of the core clock: on QEMU's mps2-an386
+// under -icount shift=0 (1 ns of emulated time per instruction) a count of
+// the 25 MHz clock is 40 instructions. cycle_meter<false> is empty and
+// costs nothing: the firmware's ordinary build.
+//
+// Nothing allocates; the meter is a few hundred bytes of counters.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "board/board.hpp"
+
+#ifndef BORG_FIRMWARE_MEASURE
+#define BORG_FIRMWARE_MEASURE 0
+#endif
+
+namespace firmware {
+
+enum class part : std::uint8_t { protocol, polls, perceive, tick, trace, graph, control };
+inline constexpr std::size_t parts = 7;
+
+/// Count, sum and maximum of a series of clock counts, and when the maximum came.
+struct series {
+    std::uint64_t n = 0, sum = 0, max = 0;
+    double max_at = 0;  // board seconds
+    void add(std::uint64_t v, double at) {
+        ++n;
+        sum += v;
+        if (v > max) {
+            max = v;
+            max_at = at;
+        }
+    }
+    [[nodiscard]] double mean() const { return n != 0 ? static_cast<double>(sum) / static_cast<double>(n) : 0.0; }
+};
+
+template <bool On>
+class cycle_meter;
+
+/// The ordinary build: nothing measured, nothing kept.
+template <>
+class cycle_meter<false> {
+public:
+    void start() {}
+    template <class F>
+    void time(part, F&& f) {
+        f();
+    }
+    template <class F>
+    void time_update(F&& f) {
+        f();
+    }
+    void end_cycle(double) {}
+    template <class Say>
+    void report(Say&&) const {}
+};
+
+template <>
+class cycle_meter<true> {
+public:
+    void start() {
+        last_busy_ = busy_now();
+        for (auto& c : current_) c = 0;
+    }
+    template <class F>
+    void time(part p, F&& f) {
+        const std::uint64_t before = board::cycles();
+        f();
+        current_[index(p)] += since(before);
+    }
+    /// f() is the body's update and returns the SIPs it decoded.
+    template <class F>
+    void time_update(F&& f) {
+        const std::uint64_t before = board::cycles();
+        const std::size_t sips = f();
+        const std::uint64_t spent = since(before);
+        const double at = board::now();
+        const bool protocol = sips != 0 || after_sip_;
+        current_[index(protocol ? part::protocol : part::polls)] += spent;
+        (sips != 0 ? sip_update_ : other_update_).add(spent, at);
+        after_sip_ = sips != 0;
+    }
+    /// Closes the control cycle whose tick just ended (t: the tick's time, board seconds).
+    void end_cycle(double t) {
+        current_[index(part::graph)] = current_[index(part::tick)] - current_[index(part::trace)];
+        current_[index(part::control)] = current_[index(part::graph)] + current_[index(part::protocol)];
+        for (std::size_t i = 0; i != parts; ++i) {
+            per_cycle_[i].add(current_[i], t);
+            current_[i] = 0;
+        }
+        const std::uint64_t b = busy_now();
+        if (b < last_busy_) ++backwards_;
+        busy_.add(b >= last_busy_ ? b - last_busy_ : 0, t);
+        last_busy_ = b;
+    }
+    /// One line per figure, each starting "measure: ", in counts of the core clock.
+    template <class Say>
+    void report(Say&& say) const {
+        say("measure: %llu control cycles, counts of the %lu Hz core clock (board::cycles)\n",
+            static_cast<unsigned long long>(busy_.n), static_cast<unsigned long>(board::core_clock_hz()));
+        constexpr const char* names[parts] = {"protocol", "polls", "perceive", "tick", "trace", "graph", "control"};
+        for (std::size_t i = 0; i != parts; ++i) line(say, "cycle", names[i], per_cycle_[i]);
+        line(say, "cycle", "busy", busy_);
+        line(say, "call", "sip_update", sip_update_);
+        line(say, "call", "other_update", other_update_);
+        say("measure: clock backwards %lu\n", static_cast<unsigned long>(backwards_));
+        say("measure: stack high_water %lu capacity %lu bytes\n", static_cast<unsigned long>(board::stack_high_water()),
+            static_cast<unsigned long>(board::stack_capacity()));
+    }
+
+private:
+    static std::size_t index(part p) { return static_cast<std::size_t>(p); }
+    static std::uint64_t busy_now() { return board::cycles() - board::idle_cycles(); }
+    /// Counts since `before`; a clock that went back is counted (and gives 0), not a huge count.
+    std::uint64_t since(std::uint64_t before) {
+        const std::uint64_t now = board::cycles();
+        if (now >= before) return now - before;
+        ++backwards_;
+        return 0;
+    }
+    template <class Say>
+    static void line(Say& say, const char* per, const char* name, const series& s) {
+        say("measure: %s %s n %llu mean %.1f max %llu at %.2f s\n", per, name, static_cast<unsigned long long>(s.n),
+            s.mean(), static_cast<unsigned long long>(s.max), s.max_at);
+    }
+
+    series per_cycle_[parts];
+    series busy_, sip_update_, other_update_;
+    std::uint64_t current_[parts] = {};
+    std::uint64_t last_busy_ = 0;
+    std::uint32_t backwards_ = 0;  // board::cycles() or the busy count went back (the board's clock is wrong)
+    bool after_sip_ = false;
+};
+
+}  // namespace firmware
