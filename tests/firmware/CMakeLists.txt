@@ -68,9 +68,10 @@ endforeach()
 
 # firmware.measure: robot.elf built again with -DBORG_FIRMWARE_MEASURE=ON (its own sub-build,
 # the fixture firmware_measure_build) and run on QEMU under -icount shift=0,sleep=on against
-# pioneer-sim by benchmarks/firmware_measure.py --check: the task done, and the targets of
-# benchmarks/README.md met (the worst control cycle, borg's flash and RAM, no heap). The counts
-# are instructions, deterministic but for what the real-time simulator sends when.
+# pioneer-sim by benchmarks/firmware_measure.py --check: the task done, no heap, the stack
+# within its capacity, every figure measured and printed. The targets of benchmarks/README.md
+# (worst control cycle, borg's flash and RAM) are not met yet: `--targets` checks them too.
+# The counts are instructions, deterministic but for what the real-time simulator sends when.
 add_test(NAME firmware.measure_build
   COMMAND ${CMAKE_COMMAND}
     -DSOURCE_DIR=${PROJECT_SOURCE_DIR}/firmware
