@@ -24,8 +24,11 @@ import os
 import re
 import subprocess
 import sys
-import threading
 import time
+
+# The process reader of the firmware tests (tests/firmware/qemu_run.py).
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "firmware"))
+from qemu_run import proc_lines  # noqa: E402
 
 SHIFT = 0
 WORST_CYCLE_LIMIT = 20_000  # instructions
@@ -49,60 +52,15 @@ def fail(msg, out=""):
     sys.exit(1)
 
 
-class proc_lines:
-    """A process whose output is collected line by line in a thread."""
-
-    def __init__(self, argv):
-        self.argv = argv
-        self.lines = []
-        self.cond = threading.Condition()
-        self.p = subprocess.Popen(argv, stdin=subprocess.DEVNULL, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
-                                  text=True, errors="replace")
-        self.thread = threading.Thread(target=self._read, daemon=True)
-        self.thread.start()
-
-    def _read(self):
-        for line in self.p.stdout:
-            with self.cond:
-                self.lines.append(line.rstrip("\n"))
-                self.cond.notify_all()
-        with self.cond:
-            self.cond.notify_all()
-
-    def wait_line(self, pattern, timeout):
-        rx = re.compile(pattern)
-        deadline = time.monotonic() + timeout
-        with self.cond:
-            while True:
-                for line in self.lines:
-                    m = rx.search(line)
-                    if m:
-                        return m
-                left = deadline - time.monotonic()
-                if left <= 0 or (self.p.poll() is not None and not self.thread.is_alive()):
-                    return None
-                self.cond.wait(min(left, 0.2))
-
-    def text(self):
-        self.thread.join(timeout=5)
-        with self.cond:
-            return "\n".join(self.lines)
-
-    def kill(self):
-        if self.p.poll() is None:
-            self.p.kill()
-            self.p.wait(timeout=10)
-
-
 def run(a):
     """Runs the task; returns (QEMU's exit status, its console, pioneer-sim's output)."""
     sim = qemu = None
     try:
-        sim = proc_lines([a.sim, "--port", "0", "--world", a.world, "--report-on-exit"] + a.sim_arg)
+        sim = proc_lines("pioneer-sim", [a.sim, "--port", "0", "--world", a.world, "--report-on-exit"] + a.sim_arg)
         m = sim.wait_line(r"listening on 127\.0\.0\.1:(\d+)", 10)
         if not m:
             fail("pioneer-sim did not say 'listening on 127.0.0.1:PORT' within 10 s", sim.text())
-        qemu = proc_lines(["timeout", str(int(a.timeout)), a.qemu, "-M", "mps2-an386", "-nographic", "-monitor",
+        qemu = proc_lines("qemu", ["timeout", str(int(a.timeout)), a.qemu, "-M", "mps2-an386", "-nographic", "-monitor",
                            "none", "-icount", f"shift={SHIFT},sleep=on", "-semihosting-config",
                            "enable=on,target=native", "-serial", f"tcp:127.0.0.1:{m.group(1)}", "-kernel", a.elf])
         try:
