@@ -798,7 +798,6 @@ private:
         }
         if constexpr (reopenable_transport<Transport>) {
             const reopen_result r = transport_.reopen();
-            out_head_ = out_size_ = 0;
             if (r == reopen_result::in_progress) {
                 dialing_ = true;
                 return;  // polled again at the next update
