@@ -14,9 +14,9 @@ every per-cycle figure. --check exits 1 unless the task was done, the image has 
 allocator symbol; the link refuses one anyway), the stack's high-water mark stayed below its
 capacity and every figure was measured. --targets exits 1 unless, beyond that, every target of
 benchmarks/README.md is met (not yet the case: see there):
-  the worst control cycle (graph tick + protocol) < 20,000 instructions,
+  the worst control cycle (graph tick + every body update of the cycle) < 20,000 instructions,
   borg's flash (namespace borg and the generated namespace robot) < 24 KiB,
-  borg's RAM (its objects and the stack's high-water mark) < 8 KiB.
+  borg's RAM (its objects and the deepest stack of its calls) < 8 KiB.
 Every process is bounded by a timeout and killed on every path.
 """
 import argparse
@@ -91,13 +91,20 @@ def parse_measure(console):
     s = re.search(r"^measure: stack high_water (\d+) capacity (\d+) bytes$", console, re.M)
     if not s:
         fail("the console has no 'measure: stack high_water N capacity M bytes' line", console)
+    b = re.search(r"^measure: stack borg update (\d+) tick (\d+) observer_entry (\d+) tick_printing (\d+) "
+                  r"window (\d+) bytes$", console, re.M)
+    if not b:
+        fail("the console has no 'measure: stack borg update U tick T observer_entry O tick_printing P window W "
+             "bytes' line", console)
+    borg_stack = {k: int(b.group(i + 1)) for i, k in enumerate(("update", "tick", "observer", "tick_printing",
+                                                                 "window"))}
     back = re.search(r"^measure: clock backwards (\d+)$", console, re.M)
     if not back:
         fail("the console has no 'measure: clock backwards N' line", console)
     if int(back.group(1)) != 0:
         fail(f"the board's clock went back {back.group(1)} times during the run (board::cycles() must be monotonic)",
              console)
-    return cycles, hz, series, int(s.group(1)), int(s.group(2))
+    return cycles, hz, series, int(s.group(1)), int(s.group(2)), borg_stack
 
 
 def tool(argv):
@@ -203,7 +210,7 @@ def main():
     print(console)
     if rc != 0:
         fail(f"QEMU's exit status is {rc}, not 0 (the task was not done; 124: timeout)", simout)
-    cycles, hz, series, stack, stack_cap = parse_measure(console)
+    cycles, hz, series, stack, stack_cap, borg_stack = parse_measure(console)
     per_count = 1e9 / hz / 2 ** SHIFT  # instructions per count under icount
 
     def ins(counts):
@@ -218,7 +225,7 @@ def main():
     print(f"| per control cycle | mean (instructions) | max (instructions) | max at | max at 168 MHz |")
     print(f"|---|---|---|---|---|")
     rows = [("graph: exec.tick without its trace output", "graph"), ("protocol: the SIP's update and the next "
-            "(decode, memory, commands)", "protocol"), ("polls: the other updates (one per wake-up)", "polls"),
+            "(decode, memory, commands)", "protocol"), ("polls: the other updates (bytes apart from the SIP's, the link's timers)", "polls"),
             ("perception (firmware/robot)", "perceive"), ("trace lines (printer: vsnprintf, console)", "trace"),
             ("busy: everything not asleep in WFI", "busy")]
     for label, k in rows:
@@ -226,7 +233,7 @@ def main():
         print(f"| {label} | {ins(mean):,.0f} | {ins(mx):,.0f} | {at:.2f} s | {at168(ins(mx))} |")
     _, control_mean, control_max, control_at = series["control"]
     worst_ins = ins(control_max)
-    print(f"| **control cycle: graph + protocol** | {ins(control_mean):,.0f} | {worst_ins:,.0f} | {control_at:.2f} s | "
+    print(f"| **control cycle: graph + protocol + polls** | {ins(control_mean):,.0f} | {worst_ins:,.0f} | {control_at:.2f} s | "
           f"{at168(worst_ins)} |")
     for label, k in (("one update that decoded a SIP", "sip_update"), ("one other update", "other_update")):
         n, mean, mx, at = series[k]
@@ -250,13 +257,19 @@ def main():
           f"{img_flash} | {img_ram} + stack |")
     borg_flash = sum(flash(groups.get(o, zero)) for o in ("borg", "generated"))
     borg_state = sum(ram(groups.get(o, zero)) for o in ("borg", "generated", "borg objects"))
+    borg_stack_max = max(borg_stack["update"], borg_stack["tick"], borg_stack["observer"])
     print(f"\nstack high-water mark: {stack} bytes of {stack_cap} (the whole program's: the console's formatting "
           f"included)")
+    print(f"borg's stack, per call (painted below the caller's frame): the deepest update {borg_stack['update']}, "
+          f"tick without trace output {borg_stack['tick']}, borg's frames above the observer "
+          f"{borg_stack['observer']} (a tick whose printer ran: {borg_stack['tick_printing']}, vsnprintf included) "
+          f"bytes: {borg_stack_max}")
 
     checks = [
-        ("worst control cycle (graph + protocol)", worst_ins, WORST_CYCLE_LIMIT, "instructions"),
+        ("worst control cycle (graph + protocol + polls)", worst_ins, WORST_CYCLE_LIMIT, "instructions"),
         ("borg flash (borg:: + robot:: .text, .rodata, .data)", borg_flash, FLASH_LIMIT, "bytes"),
-        ("borg RAM (its objects and statics + stack high water)", borg_state + stack, RAM_LIMIT, "bytes"),
+        ("borg RAM (its objects and statics + its stack's high water)", borg_state + borg_stack_max, RAM_LIMIT,
+         "bytes"),
     ]
     print(f"\n| target | measured | limit | met? |")
     print(f"|---|---|---|---|")
@@ -267,13 +280,15 @@ def main():
         print(f"| {label} | {v:,.0f} {unit} | < {limit:,} | {'yes' if met else 'NO'} |")
     print(f"| no heap in the image | {', '.join(heap) if heap else 'no allocator symbol'} | none | "
           f"{'NO' if heap else 'yes'} |")
-    print(f"(borg RAM: state {borg_state} + stack {stack})")
+    print(f"(borg RAM: state {borg_state} + stack {borg_stack_max})")
     if a.check or a.targets:
         if heap:
             fail(f"the image has a heap: {', '.join(heap)}")
         if not (0 < stack < stack_cap):
             fail(f"the stack's high-water mark {stack} is not within its capacity {stack_cap}")
-        if not (worst_ins > 0 and borg_flash > 0 and borg_state > 0):
+        if max(borg_stack["update"], borg_stack["tick"]) >= borg_stack["window"]:
+            fail(f"borg's stack filled the painted window ({borg_stack}): it is not measured")
+        if not (worst_ins > 0 and borg_flash > 0 and borg_state > 0 and borg_stack_max > 0):
             fail("a figure was not measured (0)")
     if a.targets and not ok:
         fail("a target is not met (above)")

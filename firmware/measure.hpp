@@ -20,16 +20,24 @@
 // - protocol: the body's update that decoded a SIP and the update right
 //   after it, which sends the cycle's commands (body_controller sends them
 //   in the update after the SIP's);
-// - polls: the body's other updates, one at every wake-up (bytes as they
-//   arrive, the link's timers);
+// - polls: the body's other updates (bytes that came apart from the SIP's,
+//   the link's timers: the loop updates only when bytes came or
+//   body_controller::next_due() is due);
 // - perceive; tick (exec.tick, with the trace lines its printer writes);
 //   trace (the printer's on_event inside the tick: formatting and the
 //   console); graph = tick - trace, the behavior graph alone; control =
-//   graph + protocol, the control cycle's own work;
+//   graph + protocol + polls: all that borg did in the cycle;
 // - busy: the cycle's core clock not spent waiting for an interrupt (all of
 //   the above, the loop, the interrupt handlers that ran outside the wait,
 //   the meter's own clock reads: about 30 instructions each).
-// An interrupt that comes during a part is counted in that part. The meter
+// The stack borg uses is measured per call: each update and each tick
+// paints 4 KiB below the caller's frame first (board::paint_stack_below,
+// outside the counted time) and scans it after; the deepest update, the
+// deepest tick whose observer printed nothing, and borg's frames above the
+// observer when it is called (the printer's vsnprintf below them is the
+// application's) are reported; the whole program's high-water mark too.
+// An interrupt that comes during a part is counted in that part (and its
+// stack frame in the call's depth). The meter
 // also keeps the largest single update that decoded a SIP and the largest
 // other one, and counts the times the clock went back (board::now() must
 // be monotonic: anything but 0 is a fault of the board).
@@ -102,16 +110,33 @@ public:
     }
     template <class F>
     void time(part p, F&& f) {
+        if (p == part::trace) {  // the observer, called from inside the tick: borg's frames above it
+            const std::uintptr_t sp = board::stack_pointer();
+            if (tick_mark_ > sp && tick_mark_ - sp > stack_observer_) stack_observer_ = tick_mark_ - sp;
+        }
+        const std::uint64_t trace_before = current_[index(part::trace)];
+        const std::uintptr_t mark = p == part::tick ? board::paint_stack_below(stack_window) : 0;
+        if (p == part::tick) tick_mark_ = mark;
         const std::uint64_t before = board::cycles();
         f();
         current_[index(p)] += since(before);
+        if (p == part::tick) {
+            const std::size_t depth = board::stack_depth_since(mark, stack_window);
+            // A tick whose observer printed went through vsnprintf: kept apart from borg's own.
+            std::size_t& high = current_[index(part::trace)] != trace_before ? stack_tick_printing_ : stack_tick_;
+            if (depth > high) high = depth;
+            tick_mark_ = 0;
+        }
     }
     /// f() is the body's update and returns the SIPs it decoded.
     template <class F>
     void time_update(F&& f) {
+        const std::uintptr_t mark = board::paint_stack_below(stack_window);
         const std::uint64_t before = board::cycles();
         const std::size_t sips = f();
         const std::uint64_t spent = since(before);
+        const std::size_t depth = board::stack_depth_since(mark, stack_window);
+        if (depth > stack_update_) stack_update_ = depth;
         const double at = board::now();
         const bool protocol = sips != 0 || after_sip_;
         current_[index(protocol ? part::protocol : part::polls)] += spent;
@@ -121,7 +146,8 @@ public:
     /// Closes the control cycle whose tick just ended (t: the tick's time, board seconds).
     void end_cycle(double t) {
         current_[index(part::graph)] = current_[index(part::tick)] - current_[index(part::trace)];
-        current_[index(part::control)] = current_[index(part::graph)] + current_[index(part::protocol)];
+        current_[index(part::control)] =
+            current_[index(part::graph)] + current_[index(part::protocol)] + current_[index(part::polls)];
         for (std::size_t i = 0; i != parts; ++i) {
             per_cycle_[i].add(current_[i], t);
             current_[i] = 0;
@@ -144,6 +170,10 @@ public:
         say("measure: clock backwards %lu\n", static_cast<unsigned long>(backwards_));
         say("measure: stack high_water %lu capacity %lu bytes\n", static_cast<unsigned long>(board::stack_high_water()),
             static_cast<unsigned long>(board::stack_capacity()));
+        say("measure: stack borg update %lu tick %lu observer_entry %lu tick_printing %lu window %lu bytes\n",
+            static_cast<unsigned long>(stack_update_), static_cast<unsigned long>(stack_tick_),
+            static_cast<unsigned long>(stack_observer_), static_cast<unsigned long>(stack_tick_printing_),
+            static_cast<unsigned long>(stack_window));
     }
 
 private:
@@ -162,6 +192,9 @@ private:
             s.mean(), static_cast<unsigned long long>(s.max), s.max_at);
     }
 
+    static constexpr std::size_t stack_window = 4096;  // painted below each measured call
+    std::uintptr_t tick_mark_ = 0;                     // the running tick's mark (0: none)
+    std::size_t stack_update_ = 0, stack_tick_ = 0, stack_observer_ = 0, stack_tick_printing_ = 0;
     series per_cycle_[parts];
     series busy_, sip_update_, other_update_;
     std::uint64_t current_[parts] = {};

@@ -9,7 +9,8 @@
 //   borg::body::body_controller body{robot};
 //
 // read() and write() never block (board::serial_read/serial_write over the
-// board's fixed rings). A UART cannot tell that the robot went away: it is
+// board's fixed rings, which is why the connection's own output buffer and
+// read chunk are small: output_buffer_size, read_chunk_size). A UART cannot tell that the robot went away: it is
 // always open, and a lost robot shows as lost SIPs (the connection's
 // sip_lost: STOP, VEL 0 and RVEL 0 sent). wait_readable(s) sleeps with
 // wait-for-interrupt until a byte came or s passed, so a blocking connect()
@@ -30,6 +31,11 @@ namespace firmware {
 
 class uart_transport {
 public:
+    // The board's rings hold what the link has not sent or read yet (1 KiB
+    // each), so the connection needs only a little of its own.
+    static constexpr std::size_t output_buffer_size = 256;
+    static constexpr std::size_t read_chunk_size = 64;
+
     std::size_t read(std::uint8_t* out, std::size_t n) noexcept { return board::serial_read(out, n); }
     std::size_t write(const std::uint8_t* data, std::size_t n) noexcept { return board::serial_write(data, n); }
     void close() noexcept {}  // a UART stays wired

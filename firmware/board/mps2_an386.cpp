@@ -10,7 +10,10 @@
 // SysTick at 1 kHz, the CMSDK APB UART0 at 0x40004000 driven by its
 // interrupts (RX: IRQ 0, TX: IRQ 1), and the console and exit by
 // semihosting (BORG_BOARD_SEMIHOSTING=1; 0 makes console() a no-op and
-// exit() a wait-for-interrupt loop, for a core without a debugger).
+// exit() a wait-for-interrupt loop, for a core without a debugger), and so
+// is the command line (SYS_GET_CMDLINE: QEMU gives the kernel's file name,
+// then the words of -append; command_line() drops the first word; "" with
+// semihosting off).
 //
 // Why interrupts and not polling: the UART has a one-byte receive buffer.
 // QEMU holds the next byte back until it is read, so polling would lose
@@ -105,7 +108,7 @@ ring rx_ring;  // producer: the RX interrupt
 ring tx_ring;  // producer: serial_write; consumer: the TX interrupt (and serial_write, interrupts masked)
 std::atomic<std::uint32_t> rx_dropped{0};
 std::atomic<std::uint32_t> tx_bytes{0};
-std::atomic<std::uint32_t> milliseconds{0};
+std::atomic<std::uint32_t> ms_count{0};  // SysTick interrupts taken: whole milliseconds since init()
 std::uint64_t idle{0};
 
 constexpr std::uint32_t mask = board::serial_capacity - 1;
@@ -134,7 +137,7 @@ void tx_pump() {
 
 // ------------------------------------------------------------ semihosting
 #if BORG_BOARD_SEMIHOSTING
-constexpr std::uint32_t sys_write0 = 0x04, sys_exit_extended = 0x20;
+constexpr std::uint32_t sys_write0 = 0x04, sys_get_cmdline = 0x15, sys_exit_extended = 0x20;
 constexpr std::uint32_t adp_stopped_application_exit = 0x20026;
 
 std::uint32_t semihost(std::uint32_t op, const void* arg) {
@@ -199,7 +202,7 @@ extern "C" void HardFault_Handler() {
     board::exit(4);
 }
 
-extern "C" void SysTick_Handler() { milliseconds.fetch_add(1, std::memory_order_relaxed); }
+extern "C" void SysTick_Handler() { ms_count.fetch_add(1, std::memory_order_relaxed); }
 
 extern "C" void UART0_RX_Handler() {
     uart_intclear = int_rx;
@@ -238,6 +241,8 @@ void init() noexcept {
     __asm volatile("cpsie i" ::: "memory");
 }
 
+std::uint32_t milliseconds() noexcept { return ms_count.load(std::memory_order_relaxed); }
+
 double now() noexcept {
     const std::uint64_t c = cycles();
     return static_cast<double>(c) / core_hz;
@@ -247,10 +252,10 @@ std::uint64_t cycles() noexcept {
     std::uint32_t ms = 0, value = 0;
     bool pending = false;
     for (;;) {  // a SysTick handler between the two reads of the count: read again
-        ms = milliseconds.load(std::memory_order_relaxed);
+        ms = ms_count.load(std::memory_order_relaxed);
         value = syst_cvr;
         pending = (scb_icsr & icsr_pendstset) != 0;
-        if (milliseconds.load(std::memory_order_relaxed) == ms) break;
+        if (ms_count.load(std::memory_order_relaxed) == ms) break;
     }
     // The counter reloaded but its interrupt was not taken yet (it is pending:
     // masked, or not yet taken after the reload): that millisecond is not in
@@ -279,6 +284,36 @@ std::size_t stack_high_water() noexcept {
 
 std::size_t stack_capacity() noexcept {
     return static_cast<std::size_t>(reinterpret_cast<std::uintptr_t>(&_estack) - reinterpret_cast<std::uintptr_t>(&_ebss));
+}
+
+std::uintptr_t stack_pointer() noexcept {
+    std::uintptr_t sp = 0;
+    __asm volatile("mov %0, sp" : "=r"(sp));
+    return sp;
+}
+
+namespace {
+constexpr std::uintptr_t paint_margin = 64;  // paint_stack_below's own frame, left alone
+/// The lowest word paint_stack_below(bytes) paints under `mark`, within the free stack.
+std::uint32_t* painted_bottom(std::uintptr_t mark, std::size_t bytes) {
+    const std::uintptr_t low = mark - paint_margin - bytes;
+    const auto ebss = reinterpret_cast<std::uintptr_t>(&_ebss);
+    return reinterpret_cast<std::uint32_t*>((low < ebss ? ebss : low) & ~std::uintptr_t{3});
+}
+}  // namespace
+
+std::uintptr_t paint_stack_below(std::size_t bytes) noexcept {
+    const std::uintptr_t mark = stack_pointer();
+    auto* end = reinterpret_cast<std::uint32_t*>((mark - paint_margin) & ~std::uintptr_t{3});
+    for (std::uint32_t* p = painted_bottom(mark, bytes); p < end; ++p) *p = stack_paint;
+    return mark;
+}
+
+std::size_t stack_depth_since(std::uintptr_t mark, std::size_t bytes) noexcept {
+    const std::uint32_t* p = painted_bottom(mark, bytes);
+    const auto* end = reinterpret_cast<const std::uint32_t*>((mark - paint_margin) & ~std::uintptr_t{3});
+    while (p < end && *p == stack_paint) ++p;
+    return mark - reinterpret_cast<std::uintptr_t>(p);
 }
 
 std::uint32_t core_clock_hz() noexcept { return core_hz; }
@@ -313,6 +348,33 @@ std::string_view serial_name() noexcept { return "UART0"; }
 serial_counts serial_stats() noexcept {
     return {rx_ring.head.load(std::memory_order_relaxed), rx_dropped.load(std::memory_order_relaxed),
             tx_bytes.load(std::memory_order_relaxed)};
+}
+
+std::optional<std::string_view> command_line() noexcept {
+    static char line[command_line_capacity + 1];
+    static std::size_t size = 0;
+    static int state = 0;  // 0 not read yet, 1 read, -1 could not be read
+    if (state == 0) {
+        state = -1;
+#if BORG_BOARD_SEMIHOSTING
+        // The block: the buffer and its size in; the length of the text out (r0 0 on success).
+        std::uint32_t block[2] = {static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(line)),
+                                  static_cast<std::uint32_t>(sizeof line)};
+        if (semihost(sys_get_cmdline, block) == 0 && block[1] <= command_line_capacity) {
+            size = block[1];
+            state = 1;
+        }
+#else
+        state = 1;  // no host: no arguments
+#endif
+    }
+    if (state < 0) return std::nullopt;
+    std::string_view all{line, size};
+    // The first word is the program's name (QEMU: the -kernel file).
+    const std::size_t space = all.find(' ');
+    all = space == std::string_view::npos ? std::string_view{} : all.substr(space + 1);
+    while (!all.empty() && all.front() == ' ') all.remove_prefix(1);
+    return all;
 }
 
 void console(std::string_view text) noexcept {

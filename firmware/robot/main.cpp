@@ -9,9 +9,10 @@
 // The behaviors are firmware/robot/behaviors.config with
 // config/pioneer.config. The Pioneer client is borg/body's, unchanged, over
 // firmware::uart_transport on the board's clock (uart_transport.hpp). The
-// program connects (the handshake), updates the body at every interrupt
-// (1 kHz at least) and ticks the behaviors after each SIP (10 Hz; every
-// 0.15 s if none came), as the host demo does. Perception: the pose is the
+// program connects (the handshake), updates the body when bytes came or
+// its timers are due (body_controller::next_due()), sleeping between
+// interrupts, and ticks the behaviors after each SIP (10 Hz; every 0.15 s
+// if none came), as the host demo does. Perception: the pose is the
 // odometry from the apartment's start pose; the robot is at a location
 // within 0.2 m of it; the cup is held when the paddles are closed with the
 // inner beam broken. The apartment's locations, doors and walls are
@@ -410,6 +411,13 @@ std::uint64_t motion_commands() {
     return n;
 }
 
+/// Whole milliseconds to wait for `s` seconds (rounded up; 0 for a time
+/// past; a second at most: the loop looks again at least that often).
+std::uint32_t until_ms(double s) {
+    if (!(s > 0)) return 0;
+    return s >= 1.0 ? 1000u : static_cast<std::uint32_t>(std::ceil(s * 1000.0));
+}
+
 /// Updates the body at every wake-up for `s` seconds (the robot is told what it was last asked).
 void settle(double s) {
     const double until = ctl.now() + s;
@@ -461,8 +469,19 @@ int main() {
     bool lost = false, timed_out = false;
     exec.start({});
     meter.start();
+    // The body is updated when bytes came (once a millisecond at most: a
+    // SIP's bytes come together) or when it has work without them
+    // (ctl.next_due(): the link's timers, the commands of the last SIP), and
+    // not at the other wake-ups; the behaviors tick after each SIP, or 0.15 s
+    // after the last tick if none came.
+    std::uint32_t updated_ms = board::milliseconds() - 1;
+    std::uint32_t due_ms = updated_ms;
     for (;;) {
         board::wait_for_interrupt();
+        const std::uint32_t ms = board::milliseconds();
+        const bool bytes = ms != updated_ms && board::serial_readable();
+        if (!bytes && static_cast<std::int32_t>(ms - due_ms) < 0) continue;
+        updated_ms = ms;
         std::size_t sips = 0;
         meter.time_update([&] { return sips = ctl.update(exec.memory()); });
         watch();
@@ -472,22 +491,24 @@ int main() {
             break;
         }
         const double t = ctl.now();
-        if (!((sips != 0 && t - last_tick >= 0.05) || t - last_tick >= 0.15)) continue;
-        last_tick = t;
-        meter.time(firmware::part::perceive, [&] { perceive(exec.memory(), t); });
-        meter.time(firmware::part::tick, [&] { exec.tick(t); });
-        meter.end_cycle(t);
-        if (exec.failed()) {
-            exec.stop();
-            break;
+        if ((sips != 0 && t - last_tick >= 0.05) || t - last_tick >= 0.15) {
+            last_tick = t;
+            meter.time(firmware::part::perceive, [&] { perceive(exec.memory(), t); });
+            meter.time(firmware::part::tick, [&] { exec.tick(t); });
+            meter.end_cycle(t);
+            if (exec.failed()) {
+                exec.stop();
+                break;
+            }
+            if (exec.status() != borg::status::running) break;
+            if (t - begin >= limit) {
+                say("t=%6.1f s  giving up after %.0f s\n", t - origin, limit);
+                exec.stop();
+                timed_out = true;
+                break;
+            }
         }
-        if (exec.status() != borg::status::running) break;
-        if (t - begin >= limit) {
-            say("t=%6.1f s  giving up after %.0f s\n", t - origin, limit);
-            exec.stop();
-            timed_out = true;
-            break;
-        }
+        due_ms = ms + until_ms(std::min(ctl.next_due(), last_tick + 0.15) - t);
     }
     const double task_seconds = ctl.now() - begin;
 

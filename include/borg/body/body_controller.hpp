@@ -33,6 +33,12 @@
 // time is the connections' clock (body.now()), the one the executive
 // should tick on.
 //
+// A loop that sleeps between interrupts (an MCU) need not update at every
+// wake-up: next_due() says when update() has work with no new byte (the
+// connection's timers, the SIP's commands still to go), so
+//   if (bytes_came || body.now() >= body.next_due()) body.update(memory);
+// does the same as updating every time, for a fraction of the cost.
+//
 // Several Pioneers: one connection each, and a key prefix each for their
 // state in memory (robot_keys.hpp; the config declares each robot's keys
 // with borg_pioneer_config(<prefix> <var>) in CMake):
@@ -54,6 +60,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <tuple>
 #include <utility>
 
@@ -150,6 +157,20 @@ public:
     }
     /// Packets the merger sent in the last cycles (since construction).
     [[nodiscard]] std::uint64_t packets_sent() const noexcept { return packets_sent_; }
+    /// When update() has work to do if no byte arrives: at once while the
+    /// last SIP's commands are still to go out (they go in the update after
+    /// the SIP's), else the connection's next_due(); and while no SIPs flow
+    /// (connecting, lost, closed), one robot cycle (0.1 s) after the last
+    /// update, so that robot.connected stays as fresh in memory as SIPs keep
+    /// it. +infinity without a connection.
+    [[nodiscard]] seconds next_due() const noexcept {
+        if (!conn_) return std::numeric_limits<seconds>::infinity();
+        if (sip_pending_) return last_now_;
+        const seconds due = conn_->next_due();
+        if (last_status_ == link_status::connected) return due;
+        const seconds refresh = last_now_ + 0.1;
+        return refresh < due ? refresh : due;
+    }
 
     // ------------------------------------------------------------ I/O
 
@@ -247,6 +268,14 @@ public:
 
     /// Reads and decodes what arrived, sends the merged requests when due.
     /// Never blocks. Returns the SIPs decoded (all units).
+    /// The earliest next_due() of the Pioneers: an event-driven loop calls
+    /// update() when a byte came or now() >= next_due() (pioneer_connection::next_due()).
+    [[nodiscard]] seconds next_due() const noexcept {
+        seconds due = std::numeric_limits<seconds>::infinity();
+        for (const auto& u : units_) due = u.next_due() < due ? u.next_due() : due;
+        return due;
+    }
+
     std::size_t update() noexcept {
         std::size_t sips = 0;
         for (auto& u : units_) sips += u.update();
@@ -305,7 +334,8 @@ private:
     }
 
     std::array<pioneer_type, N> units_;
-    pioneer_type nowhere_{};
+    /// What pioneer(i) gives for an i out of range: a unit with no connection (one for all bodies of this type).
+    static constinit inline pioneer_type nowhere_{};
 };
 
 template <transport Transport, connection_clock Clock, class... Rest>

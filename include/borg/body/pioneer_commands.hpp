@@ -240,7 +240,7 @@ public:
     enum class translation_kind : std::uint8_t { speed, distance };
     enum class rotation_kind : std::uint8_t { rate, heading, turn };
 
-    explicit command_merger(const command_options& o = {}) noexcept : opt_(o) {}
+    constexpr explicit command_merger(const command_options& o = {}) noexcept : opt_(o) {}
 
     // ------------------------------------------------------------ requests
 

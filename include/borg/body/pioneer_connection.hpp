@@ -74,6 +74,7 @@
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string_view>
 #include <thread>
@@ -155,6 +156,22 @@ struct pioneer_state {
     const arcos::robot_params* params = nullptr;
 };
 
+/// Packets sent, by command number: a count for each number ARCOS assigns
+/// (0-127, and the simulators' 224-239); the numbers between (128-223,
+/// 240-255), which no robot reads, share one count.
+class command_counts {
+public:
+    constexpr void count(std::uint8_t c) noexcept { ++n_[slot(c)]; }
+    [[nodiscard]] constexpr std::uint32_t operator[](std::uint8_t c) const noexcept { return n_[slot(c)]; }
+
+private:
+    static constexpr std::size_t unassigned = 128 + 16;
+    static constexpr std::size_t slot(std::uint8_t c) noexcept {
+        return c < 128 ? c : (c >= 224 && c < 240 ? c - 224 + 128 : unassigned);
+    }
+    std::array<std::uint32_t, unassigned + 1> n_{};
+};
+
 struct connection_stats {
     std::uint64_t packets_sent = 0;
     std::uint64_t bytes_sent = 0;
@@ -171,7 +188,7 @@ struct connection_stats {
     std::uint64_t reconnect_attempts = 0;  // transports reopened / handshakes started again
     std::uint64_t reconnects = 0;          // sessions connected again after a loss
     /// Packets sent, by command number.
-    std::array<std::uint32_t, 256> sent{};
+    command_counts sent{};
     [[nodiscard]] std::uint32_t sent_of(arcos::command c) const noexcept { return sent[static_cast<std::uint8_t>(c)]; }
 };
 
@@ -183,7 +200,8 @@ inline constexpr bool no_time_argument = false;
 template <transport Transport, connection_clock Clock = steady_clock_seconds>
 class pioneer_connection {
 public:
-    static constexpr std::size_t output_capacity = 4096;
+    /// Bytes kept for sending when the transport does not take them at once (transport.hpp).
+    static constexpr std::size_t output_capacity = output_buffer_size_v<Transport>;
     using transport_type = Transport;
     using clock_type = Clock;
 
@@ -297,7 +315,7 @@ private:
         new_sips_ = 0;
         now_ = now;
         flush();
-        std::array<std::uint8_t, 512> buf{};
+        std::array<std::uint8_t, read_chunk_size_v<Transport>> buf;  // written by read() before it is read
         for (int i = 0; i != 64 && transport_.is_open(); ++i) {
             const std::size_t n = transport_.read(buf.data(), buf.size());
             if (n == 0) break;
@@ -332,7 +350,7 @@ public:
         out_size_ += w.size();
         ++stats_.packets_sent;
         stats_.bytes_sent += w.size();
-        ++stats_.sent[p.type()];
+        stats_.sent.count(p.type());
         flush();
         return true;
     }
@@ -404,6 +422,52 @@ public:
     [[nodiscard]] const connection_options& options() const noexcept { return opt_; }
     /// Bytes waiting to be sent.
     [[nodiscard]] std::size_t pending_output() const noexcept { return out_size_; }
+    /// The earliest time at which update() has work to do if no byte
+    /// arrives: output the transport did not take, a handshake step's or
+    /// the whole handshake's deadline, the next CONFIG request, the SIP
+    /// watch (the last SIP + sip_timeout), the reconnect policy's next step,
+    /// a packet cut short to give up (arcos::decoder's timeout). +infinity
+    /// when only a byte can change anything. A loop that sleeps between
+    /// interrupts (firmware) calls update() when a byte came or now() >=
+    /// next_due(), and skips it otherwise: the same results as an update at
+    /// every wake-up, without its cost (tested side by side). A time in the
+    /// past means now.
+    [[nodiscard]] seconds next_due() const noexcept {
+        constexpr seconds none = std::numeric_limits<seconds>::infinity();
+        if (out_size_ != 0) return now_;
+        seconds due = decoder_.buffered() != 0 ? decoder_.last_byte() + decoder_.timeout() : none;
+        const auto sooner = [&due](seconds t) { due = t < due ? t : due; };
+        switch (status_) {
+            case link_status::connecting:
+                sooner(connect_deadline_);
+                switch (phase_) {
+                    case handshake_phase::config:
+                        sooner(next_config_at_);
+                        sooner(phase_deadline_);
+                        break;
+                    case handshake_phase::sync0:
+                    case handshake_phase::sync1:
+                    case handshake_phase::sync2:
+                    case handshake_phase::opening:
+                    case handshake_phase::closing: sooner(phase_deadline_); break;
+                    default: break;
+                }
+                break;
+            case link_status::connected:
+                sooner((state_.last_sip_at > connected_at_ ? state_.last_sip_at : connected_at_) + opt_.sip_timeout);
+                break;
+            case link_status::sip_lost:
+                if (opt_.reconnect.enabled) sooner(lost_since_ + opt_.reconnect.lost_timeout);
+                break;
+            case link_status::closed:
+            case link_status::failed:
+                if (opt_.reconnect.enabled && !closed_by_us_) sooner(now_);
+                break;
+            case link_status::reconnecting: sooner(dialing_ ? now_ : next_attempt_at_); break;
+            case link_status::idle: break;
+        }
+        return due;
+    }
     /// SIPs decoded in the last update().
     [[nodiscard]] std::size_t new_sips() const noexcept { return new_sips_; }
 

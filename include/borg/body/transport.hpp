@@ -21,6 +21,14 @@
 // call drops what is open, starts opening the same address again and says
 // whether it is open; while it says in_progress, call it again later.
 //
+// A connection keeps what the transport did not take at once in an output
+// buffer of output_buffer_size_v<T> bytes (4096), and reads up to
+// read_chunk_size_v<T> bytes (512, on the stack) per call. A transport with
+// its own buffers (a UART driver with interrupt-driven rings) needs far
+// less and says so:
+//   static constexpr std::size_t output_buffer_size = 256;
+//   static constexpr std::size_t read_chunk_size = 64;
+//
 // Nothing here allocates or throws; texts are fixed-capacity.
 #pragma once
 
@@ -101,6 +109,32 @@ template <class T>
 concept waitable_transport = transport<T> && requires(T& t, seconds s) {
     { t.wait_readable(s) } -> std::same_as<bool>;
 };
+
+namespace detail {
+template <class T>
+constexpr std::size_t output_buffer_size_of() noexcept {
+    if constexpr (requires { T::output_buffer_size; }) {
+        return T::output_buffer_size;
+    } else {
+        return 4096;
+    }
+}
+template <class T>
+constexpr std::size_t read_chunk_size_of() noexcept {
+    if constexpr (requires { T::read_chunk_size; }) {
+        return T::read_chunk_size;
+    } else {
+        return 512;
+    }
+}
+}  // namespace detail
+
+/// The bytes a connection over T buffers for sending (T::output_buffer_size if T declares it, else 4096).
+template <class T>
+inline constexpr std::size_t output_buffer_size_v = detail::output_buffer_size_of<T>();
+/// The bytes a connection over T reads per call (T::read_chunk_size if T declares it, else 512).
+template <class T>
+inline constexpr std::size_t read_chunk_size_v = detail::read_chunk_size_of<T>();
 
 /// Where reopening a transport is.
 enum class reopen_result : std::uint8_t {

@@ -141,6 +141,9 @@ public:
     [[nodiscard]] constexpr const type_set& known_types() const noexcept { return known_; }
     constexpr void set_known_types(type_set known) noexcept { known_ = known; }
     [[nodiscard]] constexpr seconds timeout() const noexcept { return timeout_; }
+    /// When the last byte came (the time given to feed()); a packet begun
+    /// is given up once more than timeout() passed since.
+    [[nodiscard]] constexpr seconds last_byte() const noexcept { return last_byte_; }
 
 private:
     template <class OnPacket>
