@@ -4,6 +4,7 @@
 //               [--handshake-timeout 5] [--idle-timeout 10] [--output-timeout 3]
 //               [--noise FRACTION] [--noise-in FRACTION] [--noise-seed 1]
 //               [--log-commands] [--log-sips] [--verbose] [--report-on-exit]
+//               [--cut-mid-sip K | --cut-after-command NAME[:N]]
 //
 // ARIA connects to it as to a robot (`-remoteHost 127.0.0.1 -remoteRobotTcpPort 8101`), and so does
 // borg's own client. One client at a time; the next may connect when it leaves. No client can hold
@@ -26,6 +27,19 @@
 // --noise and --noise-in (0 to 1) replace each byte sent, or received before decoding, by a random
 // byte with that probability, the same for the same --noise-seed (each client starts the
 // sequence again). --seed is the robot's own noise (wheel slip, sonar).
+//
+// A deterministic link cut, to see a client fail at the worst moment (the fault of
+// borg::sim::server_options::fault): --cut-mid-sip K sends the K-th SIP of the session (from
+// 1, as --log-sips numbers them) only in part, its first half of bytes, and then closes the
+// connection (the client sees a packet cut short, then nothing); --cut-after-command NAME[:N]
+// closes it right after the N-th (default 1st) receipt of command NAME in the session (the
+// names --log-commands prints: SYNC0, SYNC1, SYNC2 in the handshake, OPEN, CLOSE, PULSE, VEL,
+// RVEL, ENABLE, GRIPPER, ...; upper or lower case), before anything else is sent. One line
+// says what was cut and when ("fault: cut the link mid-SIP 50: its first 41 of 82 bytes sent,
+// then the connection closed, 5.012 s into the session, after 49 whole SIPs (...)", or "fault:
+// cut the link right after GRIPPER 2 (its receipt 2 in the session): ..."); then pioneer-sim
+// stops as on SIGTERM (the report of --report-on-exit, exit status 0) instead of waiting for
+// the next client. An unknown name, N or K below 1 are bad arguments (exit status 2).
 //
 // Prints what happens (client connected, handshake, session open, CLOSE, disconnected, dropped,
 // watchdog) on stdout, one line each, with the seconds since start, flushed at once.
@@ -81,60 +95,12 @@ void say(std::string_view text) {
     std::fflush(stdout);
 }
 
-/// The name of a client command, for --verbose.
-std::string_view command_name(std::uint8_t n, sim::server_state at) {
-    const bool handshake = at == sim::server_state::sync0 || at == sim::server_state::sync1 ||
-                           at == sim::server_state::sync2;
-    switch (n) {
-        case 0: return handshake ? "SYNC0" : "PULSE";
-        case 1: return handshake ? "SYNC1" : "OPEN";
-        case 2: return handshake ? "SYNC2" : "CLOSE";
-        default: break;
-    }
-    using c = arcos::command;
-    switch (static_cast<c>(n)) {
-        case c::polling: return "POLLING";
-        case c::enable: return "ENABLE";
-        case c::seta: return "SETA";
-        case c::setv: return "SETV";
-        case c::seto: return "SETO";
-        case c::move: return "MOVE";
-        case c::rotate: return "ROTATE";
-        case c::setrv: return "SETRV";
-        case c::vel: return "VEL";
-        case c::head: return "HEAD";
-        case c::dhead: return "DHEAD";
-        case c::say: return "SAY";
-        case c::joyinfo: return "JOYINFO";
-        case c::config: return "CONFIG";
-        case c::encoder: return "ENCODER";
-        case c::rvel: return "RVEL";
-        case c::dchead: return "DCHEAD";
-        case c::setra: return "SETRA";
-        case c::sonar: return "SONAR";
-        case c::stop: return "STOP";
-        case c::digout: return "DIGOUT";
-        case c::vel2: return "VEL2";
-        case c::gripper: return "GRIPPER";
-        case c::gripperval: return "GRIPPERVAL";
-        case c::griprequest: return "GRIPREQUEST";
-        case c::iorequest: return "IOREQUEST";
-        case c::bumpstall: return "BUMPSTALL";
-        case c::sonarcycle: return "SONARCYCLE";
-        case c::e_stop: return "E_STOP";
-        case c::batteryinfo: return "BATTERYINFO (ignored)";
-        case c::sim_set_pose: return "SIM_SET_POSE";
-        case c::sim_reset: return "SIM_RESET";
-        case c::battest: return "BATTEST";
-        default: return "";
-    }
-}
-
 /// The observer for --verbose (context null: PULSE left out) and --log-commands (every command).
 void log_command(void* every, const arcos::client_command& c, sim::server_state at) {
     if (every == nullptr && c.number == 0 && at == sim::server_state::open) return;  // PULSE: too many for --verbose
-    const std::string_view name = command_name(c.number, at);
+    const std::string_view name = sim::command_name(c.number, at);
     std::string text = name.empty() ? fmt::format("<- command {} (ignored)", c.number) : fmt::format("<- {}", name);
+    if (c.is(arcos::command::batteryinfo)) text += " (ignored)";
     if (c.has_int) text += fmt::format(" {}", c.value);
     if (c.has_string) text += fmt::format(" \"{}\"", c.text());
     say(text);
@@ -170,6 +136,42 @@ std::string plural(std::size_t n, std::string_view word) {
     return fmt::format("{} {}{}", n, word, n == 1 ? "" : "s");
 }
 
+/// Every name --cut-after-command accepts (sim::command_name's), for its error message.
+std::string command_names() {
+    std::string all;
+    for (const sim::server_state at : {sim::server_state::sync0, sim::server_state::open}) {
+        for (unsigned n = 0; n != 256; ++n) {
+            const std::string_view name = sim::command_name(static_cast<std::uint8_t>(n), at);
+            if (name.empty() || (at == sim::server_state::open && n > 2)) continue;
+            all += all.empty() ? "" : ", ";
+            all += name;
+        }
+    }
+    return all;
+}
+
+/// --cut-after-command NAME[:N]: the name (upper-cased) and N (1 if not given); an error message if bad.
+std::string parse_cut_command(std::string_view text, std::string& name, std::uint32_t& count) {
+    const std::size_t colon = text.find(':');
+    name.clear();
+    for (const char ch : text.substr(0, colon)) name += ch >= 'a' && ch <= 'z' ? static_cast<char>(ch - 'a' + 'A') : ch;
+    count = 1;
+    if (name.empty()) return fmt::format("'{}' names no command (NAME or NAME:N, e.g. GRIPPER:2)", text);
+    if (!sim::is_command_name(name)) {
+        return fmt::format("'{}' is not a command name (as --log-commands prints them: {})", name, command_names());
+    }
+    if (colon != std::string_view::npos) {
+        const std::string_view n = text.substr(colon + 1);
+        unsigned long v = 0;
+        const auto [end, ec] = std::from_chars(n.data(), n.data() + n.size(), v);
+        if (n.empty() || ec != std::errc{} || end != n.data() + n.size() || v < 1 || v > 1'000'000'000) {
+            return fmt::format("'{}' in '{}' is not a count from 1 (NAME:N cuts at the N-th {})", n, text, name);
+        }
+        count = static_cast<std::uint32_t>(v);
+    }
+    return {};
+}
+
 bool numeric_address(const std::string& s) {
     if (s == "localhost") return true;
     in_addr v4{};
@@ -193,6 +195,9 @@ int main(int argc, char** argv) {
     bool verbose = false;
     bool log_commands = false;
     bool report_on_exit = false;
+    std::uint32_t cut_mid_sip = 0;
+    std::string cut_command;
+    std::uint32_t cut_count = 1;
     sim::session_options session;
     auto* port_opt = app.add_option("--port", port, "TCP port to listen on (0: any free port)")
         ->capture_default_str()
@@ -247,6 +252,25 @@ int main(int argc, char** argv) {
     app.add_flag("--report-on-exit", report_on_exit,
                  "at exit, print the robot's true pose and each object's position and whether it is held");
     app.add_flag("--verbose,-v", verbose, "print every handshake step and every command received but PULSE");
+    auto* cut_sip_opt = app.add_option("--cut-mid-sip", cut_mid_sip,
+                   "fault: send the K-th SIP of the session (from 1, as --log-sips numbers them) only in part, its "
+                   "first half of bytes, then close the connection; one line says what was cut, and pioneer-sim "
+                   "then stops as on SIGTERM (the report of --report-on-exit, exit status 0)")
+        ->type_name("K")
+        ->check(integer_in(1, 1'000'000'000));
+    app.add_option("--cut-after-command", cut_command,
+                   "fault: close the connection right after the N-th (default 1st) receipt of command NAME in the "
+                   "session (names as --log-commands prints them: SYNC0, SYNC1, SYNC2, OPEN, CLOSE, PULSE, "
+                   "ENABLE, VEL, RVEL, GRIPPER, ...), before anything else is sent; then as --cut-mid-sip")
+        ->type_name("NAME[:N]")
+        ->excludes(cut_sip_opt)
+        ->check(CLI::Validator(
+            [](std::string& s) -> std::string {
+                std::string name;
+                std::uint32_t n = 1;
+                return parse_cut_command(s, name, n);
+            },
+            ""));
     try {
         app.parse(argc, argv);
     } catch (const CLI::ParseError& e) {
@@ -278,6 +302,11 @@ int main(int argc, char** argv) {
     auto bot = std::make_unique<sim::robot>(world, ro);
     sim::server_options so;
     so.cycle = cycle_ms / 1000.0;
+    std::string cut_name;
+    if (!cut_command.empty()) (void)parse_cut_command(cut_command, cut_name, cut_count);  // checked by its validator
+    so.fault.cut_mid_sip = cut_mid_sip;
+    so.fault.cut_after_command = cut_name;
+    so.fault.cut_after_count = cut_count;
     auto server = std::make_unique<sim::arcos_server>(*bot, so);
     static int every_command = 1;
     if (log_commands) {
@@ -337,6 +366,13 @@ int main(int argc, char** argv) {
     say(fmt::format("timeouts: handshake {}, idle {}, output {} (the watchdog stops the motors after {:g} s)",
                     secs(session.handshake_timeout), secs(session.idle_timeout), secs(session.output_timeout),
                     so.watchdog));
+    if (cut_mid_sip != 0) {
+        say(fmt::format("fault: the link will be cut mid-SIP {} of the session (its first half sent), then "
+                        "pioneer-sim stops", cut_mid_sip));
+    } else if (!cut_name.empty()) {
+        say(fmt::format("fault: the link will be cut right after {} {} of the session, then pioneer-sim stops",
+                        cut_count == 1 ? std::string{"the first"} : fmt::format("receipt {} of", cut_count), cut_name));
+    }
     if (session.noise_out > 0 || session.noise_in > 0) {
         say(fmt::format("line noise: {:g} of the bytes sent, {:g} of the bytes received replaced (noise seed {})",
                         session.noise_out, session.noise_in, session.noise_seed));

@@ -12,6 +12,7 @@ borg_add_doctest(test_sim
     test_server.cpp
     test_link.cpp
     test_aria_parity.cpp
+    test_faults.cpp
   LABELS body
   LIBRARIES Threads::Threads)
 target_compile_definitions(test_sim PRIVATE BORG_SIM_WORLDS_DIR="${PROJECT_SOURCE_DIR}/sim/worlds"
@@ -66,6 +67,13 @@ if(TARGET pioneer-sim)
   borg_sim_cli_test(noise_word "--noise: 'lots' is not a number" --noise lots)
   borg_sim_cli_test(noise_in_range "--noise-in: -0.1 is not in the range 0 to 1" --noise-in -0.1)
   borg_sim_cli_test(noise_seed "Could not convert: --noise-seed = x" --noise-seed x)
+  borg_sim_cli_test(cut_mid_sip_zero "--cut-mid-sip: 0 is not in the range 1 to 1000000000" --cut-mid-sip 0)
+  borg_sim_cli_test(cut_command_unknown "--cut-after-command: 'GRIPPR' is not a command name \\(as --log-commands prints them: SYNC0, SYNC1, SYNC2, [^)]*GRIPPER"
+    --cut-after-command GRIPPR)
+  borg_sim_cli_test(cut_command_count "--cut-after-command: '0' in 'GRIPPER:0' is not a count from 1" --cut-after-command GRIPPER:0)
+  borg_sim_cli_test(cut_command_count_word "--cut-after-command: 'x' in 'VEL:x' is not a count from 1" --cut-after-command VEL:x)
+  borg_sim_cli_test(cut_both "--cut-mid-sip excludes --cut-after-command" --cut-mid-sip 3 --cut-after-command VEL)
+  borg_sim_cli_test(help_faults "--cut-mid-sip K.*--cut-after-command NAME\\[:N\\]" --help)
   borg_sim_cli_test(pty_and_port "--port excludes --pty" --pty ${CMAKE_CURRENT_BINARY_DIR}/never.pty --port 8101)
   borg_sim_cli_test(pty_and_bind "--bind excludes --pty" --pty ${CMAKE_CURRENT_BINARY_DIR}/never.pty --bind 127.0.0.1)
   file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/not-a-symlink "pioneer-sim must not replace this file\n")

@@ -42,6 +42,12 @@
 //   client, so a run is reproducible).
 // - log_sips: one line per SIP queued, "-> SIP <n>", n counting from 1 in
 //   each session.
+// - A fault's cut (server_options::fault: the server raised link_cut and
+//   queues nothing more): at the end of that turn what was queued before the
+//   cut is handed to the kernel, the connection is closed (a pty is replaced,
+//   as after a drop), and one line says what was cut and when ("fault: cut
+//   the link mid-SIP 50: its first 41 of 82 bytes sent, ..."); link_cuts()
+//   counts them.
 // A timeout of 0 never fires. Drops, disconnections and protocol events
 // are logged once each through the log callback.
 //
@@ -207,6 +213,8 @@ public:
         staged_ = staged_at_ = 0;
         bytes_in_ = 0;
         handshake_from_ns_ = loop_ns_;
+        attached_ns_ = loop_ns_;
+        cut_pending_ = false;
         last_packet_ns_ = loop_ns_;
         bytes_at_packet_ = 0;
         packets_seen_ = server_->stats().packets;
@@ -243,8 +251,13 @@ public:
     void finish_turn() noexcept {
         handle_events();
         flush();
+        if (cut_pending_) end_cut();
         check_timeouts();
     }
+
+    /// Links cut by a fault (server_options::fault) so far, and the last cut.
+    [[nodiscard]] std::uint64_t link_cuts() const noexcept { return cuts_; }
+    [[nodiscard]] const cut_report& last_cut() const noexcept { return last_cut_; }
 
     /// Whether the session dropped its client itself (a timeout) since the
     /// last call; a pty's owner then replaces the pty.
@@ -346,6 +359,33 @@ private:
         }
     }
 
+    /// A fault cut the link: what was queued before the cut has been handed
+    /// to the kernel (as much as it took); the connection closes.
+    void end_cut() noexcept {
+        cut_pending_ = false;
+        ++cuts_;
+        const cut_report& c = last_cut_;
+        const double into = static_cast<double>(loop_ns_ - attached_ns_) / 1e9;
+        const std::size_t unsent = fd_ >= 0 ? output() : 0;
+        std::array<char, 96> left{};
+        if (unsent != 0) std::snprintf(left.data(), left.size(), "; %zu bytes queued before it not sent", unsent);
+        if (c.what == cut_report::kind::mid_sip) {
+            sayf("fault: cut the link mid-SIP %u: its first %zu of %zu bytes sent, then the connection closed, "
+                 "%.3f s into the session, after %u whole SIPs%s (%s)",
+                 static_cast<unsigned>(c.sip), c.bytes_queued, c.sip_bytes, into, static_cast<unsigned>(c.sips_before),
+                 left.data(), peer());
+        } else {
+            std::array<char, 16> value{};
+            if (c.has_value) std::snprintf(value.data(), value.size(), " %d", static_cast<int>(c.value));
+            sayf("fault: cut the link right after %.*s%s (its receipt %u in the session): the connection closed "
+                 "before anything else was sent, %.3f s into the session, after %u SIPs%s (%s)",
+                 static_cast<int>(c.command.size()), c.command.data(), value.data(), static_cast<unsigned>(c.receipts),
+                 into, static_cast<unsigned>(c.sips_before), left.data(), peer());
+        }
+        forced_drop_ = fd_ >= 0;  // a pty's owner replaces it: its client sees the hang-up
+        detach(nullptr);
+    }
+
     void check_timeouts() noexcept {
         if (fd_ < 0) return;
         const server_stats& st = server_->stats();
@@ -399,6 +439,10 @@ private:
         }
         if (e & ev::watchdog_resumed) say("watchdog: packets again, resuming");
         // ev::output_overflow: counted, and logged once per episode by flush() or the output timeout.
+        if (e & ev::link_cut) {
+            cut_pending_ = true;  // finish_turn() sends what came before it, then closes
+            last_cut_ = server_->cut();
+        }
         if (e & ev::closed) {
             say("client sent CLOSE: session closed");
             if (kind_ == fd_kind::socket) {
@@ -436,6 +480,10 @@ private:
     std::uint64_t bytes_at_packet_ = 0;
     std::uint64_t packets_seen_ = 0;
     std::int64_t handshake_from_ns_ = 0;
+    std::int64_t attached_ns_ = 0;
+    bool cut_pending_ = false;
+    std::uint64_t cuts_ = 0;
+    cut_report last_cut_{};
     std::int64_t last_packet_ns_ = 0;
     std::int64_t drained_ns_ = 0;
     std::uint64_t dropped_base_ = 0;

@@ -101,9 +101,10 @@ public:
     [[nodiscard]] const fd_session& session() const noexcept { return session_; }
 
     /// Serves until `stop` is true, or the pty cannot be replaced (then
-    /// serving() is false, and the log said why).
+    /// serving() is false, and the log said why), or a fault cut the link
+    /// (server_options::fault; the session said what it cut).
     void run(const std::atomic<bool>& stop) {
-        while (!stop.load(std::memory_order_relaxed) && master_ >= 0) run_once(0.25);
+        while (!stop.load(std::memory_order_relaxed) && master_ >= 0 && session_.link_cuts() == 0) run_once(0.25);
         session_.detach("server stopping: the session ends");
     }
 

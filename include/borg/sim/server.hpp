@@ -62,6 +62,12 @@
 // - CLOSE stops the stream, disables the motors, and resets the limits
 //   and the sonar to their defaults; the handshake starts again. The
 //   transport learns it from the `closed` event (a TCP server then hangs up).
+// - Faults (server_options::fault, none by default), a link cut at a
+//   chosen moment: the K-th SIP of a session queued only in part (its first
+//   half of bytes), or the N-th receipt of a named command (command_name())
+//   with nothing queued after it. Then the server queues and reads nothing
+//   more (link_cut(), cut(), the `link_cut` event) until disconnect(); the
+//   transport closes the connection (fd_session.hpp).
 //
 // No allocation, no exceptions. The robot must outlive the server.
 #pragma once
@@ -86,6 +92,25 @@
 
 namespace borg::sim {
 
+/// A deterministic link cut, for testing a client at the worst moment
+/// (pioneer-sim --cut-mid-sip, --cut-after-command). Counts are per
+/// session: SIPs from the session's OPEN (as --log-sips numbers them),
+/// commands from the client's arrival (disconnect()). At the cut the server
+/// queues nothing more, reads nothing more, and raises server_event::link_cut;
+/// the transport then sends what was queued before the cut and closes the
+/// connection (fd_session). One cut per session at most.
+struct fault_options {
+    /// The K-th SIP of the session (from 1) is queued only in part, its first
+    /// half of bytes, and the link is cut after them; 0: never.
+    std::uint32_t cut_mid_sip = 0;
+    /// A command's name (command_name(): "GRIPPER", "VEL", "OPEN", "SYNC2"):
+    /// right after its `cut_after_count`-th receipt (from 1) the link is cut,
+    /// before anything else is queued (the robot acts on the command; its
+    /// reply, if any, is not sent). Empty, or not a command name: never.
+    std::string_view cut_after_command{};
+    std::uint32_t cut_after_count = 1;
+};
+
 struct server_options {
     /// The name in the SYNC2 reply and the CONFIG packet (at most 63 characters).
     std::string_view name = "pioneer-sim";
@@ -97,6 +122,7 @@ struct server_options {
     body::arcos::sip_layout layout = body::arcos::sip_layout::arcos;
     std::size_t sip_limit = body::arcos::safe_count;  // the largest count N of a SIP
     bool reset_odometry_on_open = true;
+    fault_options fault{};    // a deterministic link cut (none by default)
 };
 
 /// Where the session is.
@@ -119,6 +145,83 @@ enum class server_state : std::uint8_t {
     return "?";
 }
 
+/// The name of a client command as the server reads it in state `at`
+/// ("SYNC0" .. "SYNC2" for 0 .. 2 in the handshake, "PULSE", "OPEN",
+/// "CLOSE" after it; "VEL", "GRIPPER", ...); "" for a number it does not
+/// know. pioneer-sim's --log-commands prints these, and a fault names its
+/// command with them (fault_options::cut_after_command).
+[[nodiscard]] constexpr std::string_view command_name(std::uint8_t n, server_state at) noexcept {
+    const bool handshake = at == server_state::sync0 || at == server_state::sync1 || at == server_state::sync2;
+    switch (n) {
+        case 0: return handshake ? "SYNC0" : "PULSE";
+        case 1: return handshake ? "SYNC1" : "OPEN";
+        case 2: return handshake ? "SYNC2" : "CLOSE";
+        default: break;
+    }
+    using c = body::arcos::command;
+    switch (static_cast<c>(n)) {
+        case c::polling: return "POLLING";
+        case c::enable: return "ENABLE";
+        case c::seta: return "SETA";
+        case c::setv: return "SETV";
+        case c::seto: return "SETO";
+        case c::move: return "MOVE";
+        case c::rotate: return "ROTATE";
+        case c::setrv: return "SETRV";
+        case c::vel: return "VEL";
+        case c::head: return "HEAD";
+        case c::dhead: return "DHEAD";
+        case c::say: return "SAY";
+        case c::joyinfo: return "JOYINFO";
+        case c::config: return "CONFIG";
+        case c::encoder: return "ENCODER";
+        case c::rvel: return "RVEL";
+        case c::dchead: return "DCHEAD";
+        case c::setra: return "SETRA";
+        case c::sonar: return "SONAR";
+        case c::stop: return "STOP";
+        case c::digout: return "DIGOUT";
+        case c::vel2: return "VEL2";
+        case c::gripper: return "GRIPPER";
+        case c::gripperval: return "GRIPPERVAL";
+        case c::griprequest: return "GRIPREQUEST";
+        case c::iorequest: return "IOREQUEST";
+        case c::bumpstall: return "BUMPSTALL";
+        case c::sonarcycle: return "SONARCYCLE";
+        case c::e_stop: return "E_STOP";
+        case c::batteryinfo: return "BATTERYINFO";
+        case c::sim_set_pose: return "SIM_SET_POSE";
+        case c::sim_reset: return "SIM_RESET";
+        case c::battest: return "BATTEST";
+        default: return "";
+    }
+}
+
+/// Whether `name` is one command_name() gives (in some state).
+[[nodiscard]] constexpr bool is_command_name(std::string_view name) noexcept {
+    if (name.empty()) return false;
+    for (unsigned n = 0; n != 256; ++n) {
+        const auto b = static_cast<std::uint8_t>(n);
+        if (command_name(b, server_state::sync0) == name || command_name(b, server_state::open) == name) return true;
+    }
+    return false;
+}
+
+/// What a fault cut, for its log line (arcos_server::cut()).
+struct cut_report {
+    enum class kind : std::uint8_t { none, mid_sip, after_command };
+    kind what = kind::none;
+    std::uint32_t sip = 0;             // mid_sip: the SIP's number in the session
+    std::size_t sip_bytes = 0;         // mid_sip: its length on the wire
+    std::size_t bytes_queued = 0;      // mid_sip: how many of them were queued (the first half)
+    std::string_view command{};        // after_command: its name
+    std::uint32_t receipts = 0;        // after_command: its receipts in the session (the cut at this one)
+    std::int16_t value = 0;            // after_command: its integer argument, if it had one
+    bool has_value = false;
+    std::uint32_t sips_before = 0;     // SIPs queued whole in the session before the cut
+    std::int64_t at_ns = 0;            // server time of the cut
+};
+
 /// Things that happened, as bits; arcos_server::take_events() collects them.
 namespace server_event {
 inline constexpr std::uint32_t sync0 = 1u << 0;             // SYNC0 echoed
@@ -133,6 +236,7 @@ inline constexpr std::uint32_t motors_on = 1u << 8;
 inline constexpr std::uint32_t motors_off = 1u << 9;
 inline constexpr std::uint32_t config_sent = 1u << 10;
 inline constexpr std::uint32_t output_overflow = 1u << 11;  // a packet did not fit the output queue
+inline constexpr std::uint32_t link_cut = 1u << 12;         // a fault cut the link (cut()); nothing more is queued
 }  // namespace server_event
 
 struct server_stats {
@@ -160,6 +264,11 @@ public:
         const std::string_view sn = o.serial.substr(0, max_name);
         for (std::size_t i = 0; i != sn.size(); ++i) serial_[i] = sn[i] == '\0' ? '?' : sn[i];
         opt_.serial = {serial_.data(), sn.size()};
+        const std::string_view fc = o.fault.cut_after_command;
+        const bool fc_ok = is_command_name(fc) && fc.size() < fault_command_.size();
+        for (std::size_t i = 0; fc_ok && i != fc.size(); ++i) fault_command_[i] = fc[i];
+        opt_.fault.cut_after_command = {fault_command_.data(), fc_ok ? fc.size() : 0};
+        if (opt_.fault.cut_after_count == 0) opt_.fault.cut_after_command = {};
         cycle_ns_ = to_ns(o.cycle);
         if (cycle_ns_ <= 0) cycle_ns_ = 100'000'000;
         watchdog_ns_ = o.watchdog > 0 ? to_ns(o.watchdog) : 0;
@@ -171,6 +280,7 @@ public:
 
     /// Bytes from the client, arrived now.
     void receive(body::arcos::byte_span bytes) noexcept {
+        if (link_cut()) return;  // the link is gone: nothing arrives
         decoder_.feed(bytes, now(), [this](body::arcos::packet_view p) { on_packet(p); });
     }
     /// receive() in the shape of a transport: takes all n bytes.
@@ -253,7 +363,16 @@ public:
         end_session();
         decoder_.reset();
         out_head_ = out_size_ = 0;
+        cut_ = {};
+        session_sips_ = 0;
+        command_receipts_ = 0;
     }
+
+    /// Whether a fault (server_options::fault) cut the link in this session,
+    /// and what it cut; from then on nothing is queued or read until
+    /// disconnect() starts the next session.
+    [[nodiscard]] bool link_cut() const noexcept { return cut_.what != cut_report::kind::none; }
+    [[nodiscard]] const cut_report& cut() const noexcept { return cut_; }
 
     [[nodiscard]] server_state state() const noexcept { return state_; }
     [[nodiscard]] bool is_open() const noexcept { return state_ == server_state::open; }
@@ -362,6 +481,7 @@ private:
     }
 
     void on_packet(body::arcos::packet_view p) noexcept {
+        if (link_cut()) return;
         ++stats_.packets;
         last_packet_ns_ = now_ns_;
         if (watchdog_expired_) {
@@ -371,6 +491,20 @@ private:
         }
         const body::arcos::client_command c = body::arcos::parse_command(p);
         if (observer_) observer_(observer_context_, c, state_);
+        const std::string_view fault_command = opt_.fault.cut_after_command;
+        if (!fault_command.empty() && command_name(c.number, state_) == fault_command &&
+            ++command_receipts_ == opt_.fault.cut_after_count) {
+            // Cut now: the robot still acts on the command, but what it
+            // would answer is not queued (send() drops it).
+            cut_.what = cut_report::kind::after_command;
+            cut_.command = fault_command;
+            cut_.receipts = command_receipts_;
+            cut_.has_value = c.has_int;
+            cut_.value = c.has_int ? c.value : std::int16_t{0};
+            cut_.sips_before = session_sips_;
+            cut_.at_ns = now_ns_;
+            events_ |= server_event::link_cut;
+        }
         switch (state_) {
             case server_state::sync0:
             case server_state::sync1:
@@ -432,6 +566,7 @@ private:
                     state_ = server_state::open;
                     next_sip_ns_ = now_ns_ + cycle_ns_;
                     last_packet_ns_ = now_ns_;
+                    session_sips_ = 0;
                     if (opt_.reset_odometry_on_open) b.set_odometry();
                     ++stats_.sessions;
                     events_ |= server_event::opened;
@@ -576,6 +711,7 @@ private:
     }
 
     void send_sip() noexcept {
+        if (link_cut()) return;
         auto& b = *bot_;
         b.update_sonar();
         std::array<body::arcos::sonar_out, robot::max_sonar> list{};
@@ -590,6 +726,20 @@ private:
         if (sim_stat_packets_) send_sim_stat();  // before the SIP, as AMRISim sends it
         const auto e = body::arcos::encode_sip(b.report(), b.params(), {list.data(), n}, opt_.layout, opt_.sip_limit);
         if (e.pkt.empty()) return;
+        ++session_sips_;
+        if (opt_.fault.cut_mid_sip != 0 && session_sips_ == opt_.fault.cut_mid_sip) {
+            // The fault: the first half of this SIP's bytes, then the cut.
+            const auto w = e.pkt.wire();
+            send_bytes(w.first(w.size() / 2));  // before the cut, which stops every send
+            cut_.what = cut_report::kind::mid_sip;
+            cut_.sip = session_sips_;
+            cut_.sip_bytes = w.size();
+            cut_.bytes_queued = w.size() / 2;
+            cut_.sips_before = session_sips_ - 1;
+            cut_.at_ns = now_ns_;
+            events_ |= server_event::link_cut;
+            return;
+        }
         send(e.pkt);
         ++stats_.sips;
         if (count != 0) sonar_cursor_ = (sonar_cursor_ + e.sonar_sent) % count;
@@ -610,8 +760,10 @@ private:
         ++stats_.sim_stats;
     }
 
-    void send(const body::arcos::packet& p) noexcept {
-        const auto w = p.wire();
+    void send(const body::arcos::packet& p) noexcept { send_bytes(p.wire()); }
+
+    void send_bytes(body::arcos::byte_span w) noexcept {
+        if (link_cut()) return;  // cut: nothing more goes out
         if (w.size() > output_capacity - out_size_) {
             ++stats_.output_dropped;
             events_ |= server_event::output_overflow;
@@ -629,6 +781,7 @@ private:
     server_options opt_;
     std::array<char, max_name + 1> name_{};
     std::array<char, max_name + 1> serial_{};
+    std::array<char, 24> fault_command_{};
     std::int64_t cycle_ns_ = 100'000'000;
     std::int64_t watchdog_ns_ = 2'000'000'000;
 
@@ -641,6 +794,9 @@ private:
     bool sim_stat_packets_ = false;
     body::arcos::bumpstall_mode bumpstall_ = body::arcos::bumpstall_mode::both;
     std::size_t sonar_cursor_ = 0;
+    std::uint32_t session_sips_ = 0;      // SIPs queued since the session's OPEN (the cut one included)
+    std::uint32_t command_receipts_ = 0;  // receipts of the fault's command since the client came
+    cut_report cut_{};
     std::uint32_t events_ = 0;
     server_stats stats_{};
     observer_fn observer_ = nullptr;

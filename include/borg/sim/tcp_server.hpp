@@ -142,9 +142,10 @@ public:
     [[nodiscard]] const fd_session& session() const noexcept { return session_; }
 
     /// Serves until `stop` is true (checked at least every cycle, and when
-    /// a signal interrupts the wait).
+    /// a signal interrupts the wait), or a fault cut the link
+    /// (server_options::fault; the session said what it cut).
     void run(const std::atomic<bool>& stop) {
-        while (!stop.load(std::memory_order_relaxed)) run_once(0.25);
+        while (!stop.load(std::memory_order_relaxed) && session_.link_cuts() == 0) run_once(0.25);
         session_.detach("server stopping: disconnecting the client");
     }
 
