@@ -372,7 +372,8 @@ std::optional<std::string_view> command_line() noexcept {
     std::string_view all{line, size};
     // The first word is the program's name (QEMU: the -kernel file).
     const std::size_t space = all.find(' ');
-    all = space == std::string_view::npos ? std::string_view{} : all.substr(space + 1);
+    all = space == std::string_view::npos ? std::string_view{}
+                                          : std::string_view{all.data() + space + 1, all.size() - space - 1};
     while (!all.empty() && all.front() == ' ') all.remove_prefix(1);
     return all;
 }

@@ -12,7 +12,12 @@
 // program connects (the handshake), updates the body when bytes came or
 // its timers are due (body_controller::next_due()), sleeping between
 // interrupts, and ticks the behaviors after each SIP (10 Hz; every 0.15 s
-// if none came), as the host demo does. Perception: the pose is the
+// if none came), as the host demo does, or at a fixed rate chosen on its
+// command line (board::command_line(); on QEMU -append "--tick-hz 5"):
+// --tick-hz N, N from 1 to 100, ticks every 1/N s by the board clock (late
+// by more than a period: the next one period on, no burst), the body still
+// updated in between; 0, or no argument, is after each SIP. The first
+// console line says which. Perception: the pose is the
 // odometry from the apartment's start pose; the robot is at a location
 // within 0.2 m of it; the cup is held when the paddles are closed with the
 // inner beam broken. The apartment's locations, doors and walls are
@@ -25,7 +30,11 @@
 // failed, 3 the link was lost during the task (no SIP for 2 s: the
 // connection sent STOP, VEL 0 and RVEL 0, and nothing but ENABLE 0 and
 // CLOSE follows; the last line says how many motion commands went out
-// after the stop: none). No heap, no exceptions, no RTTI; every object is static.
+// after the stop: none), 4 the command line was refused (an unknown
+// argument, --tick-hz without a value or not 0 to 100: one line says what
+// and at which column; the board's fault handlers exit 4 too, after their
+// "board: hard fault" line). No heap, no exceptions, no RTTI; every object
+// is static.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -447,14 +456,96 @@ void print_stats(double task_seconds) {
     meter.report(say);
 }
 
+/// When the behaviors are ticked: after each SIP (hz 0: at most every 0.05 s, and every 0.15 s if
+/// none came), or every 1/hz s by the board clock. The body is updated in between either way.
+struct tick_pacing {
+    int hz = 0;
+    double last = -1e300;  // the last tick
+    double next = -1e300;  // hz > 0: the next one
+    bool due(double t, std::size_t sips) {
+        if (hz == 0) {
+            if (!((sips != 0 && t - last >= 0.05) || t - last >= 0.15)) return false;
+        } else {
+            if (t < next) return false;
+            const double period = 1.0 / hz;
+            next = next + period > t ? next + period : t + period;  // late by more than a period: no burst
+        }
+        last = t;
+        return true;
+    }
+    /// The latest time the next tick falls due (without a SIP).
+    [[nodiscard]] double next_due() const { return hz == 0 ? last + 0.15 : next; }
+} pacing;
+
+/// The command line: --tick-hz N (or --tick-hz=N), N from 0 to 100. False, with one line saying
+/// what and where, otherwise.
+bool read_command_line() {
+    const auto line = board::command_line();
+    if (!line) {
+        say("robot: the command line could not be read (more than %u characters?): not starting\n",
+            static_cast<unsigned>(board::command_line_capacity));
+        return false;
+    }
+    const std::string_view all = *line;
+    const auto where = [&](std::string_view w) { return static_cast<int>(w.data() - all.data()) + 1; };
+    std::string_view rest = all;
+    const auto word = [&rest]() {
+        while (!rest.empty() && rest.front() == ' ') rest.remove_prefix(1);
+        const std::size_t end = std::min(rest.find(' '), rest.size());
+        const std::string_view w{rest.data(), end};  // no substr: its range check is an exception's path
+        rest.remove_prefix(end);
+        return w;
+    };
+    for (std::string_view w = word(); !w.empty(); w = word()) {
+        std::string_view value;
+        if (w == "--tick-hz") {
+            value = word();
+            if (value.empty()) {
+                say("robot: command line '%.*s', column %d: --tick-hz needs a value: 0 (after each SIP) or a rate "
+                    "of 1 to 100 Hz\n",
+                    static_cast<int>(all.size()), all.data(), where(w));
+                return false;
+            }
+        } else if (w.starts_with("--tick-hz=")) {
+            value = {w.data() + 10, w.size() - 10};
+        } else {
+            say("robot: command line '%.*s', column %d: unknown argument '%.*s' (the firmware takes --tick-hz N: 0 "
+                "after each SIP, or 1 to 100 Hz)\n",
+                static_cast<int>(all.size()), all.data(), where(w), static_cast<int>(w.size()), w.data());
+            return false;
+        }
+        int n = 0;
+        bool number = !value.empty() && value.size() <= 3;
+        for (const char c : value) {
+            number = number && c >= '0' && c <= '9';
+            n = n * 10 + (c - '0');
+        }
+        if (!number || n > 100) {
+            say("robot: command line '%.*s', column %d: --tick-hz %.*s is not 0 (after each SIP) nor a rate of 1 to "
+                "100 Hz\n",
+                static_cast<int>(all.size()), all.data(), where(value), static_cast<int>(value.size()), value.data());
+            return false;
+        }
+        pacing.hz = n;
+    }
+    return true;
+}
+
 }  // namespace
 
 int main() {
     board::init();
     origin = board::now();
+    if (!read_command_line()) return 4;
+    char paced[64];
+    if (pacing.hz == 0) {
+        std::snprintf(paced, sizeof paced, "after each SIP (every 0.15 s without one)");
+    } else {
+        std::snprintf(paced, sizeof paced, "at %d Hz by the board clock (--tick-hz %d)", pacing.hz, pacing.hz);
+    }
     say("robot: fetch_cup on the Pioneer on %.*s; the pose from odometry from the start pose (%.2f, %.2f), the cup "
-        "from the gripper's beams\n",
-        static_cast<int>(board::serial_name().size()), board::serial_name().data(), start.x, start.y);
+        "from the gripper's beams; the behaviors ticked %s\n",
+        static_cast<int>(board::serial_name().size()), board::serial_name().data(), start.x, start.y, paced);
     const bool connected = conn.connect();
     watch();
     if (!connected) {
@@ -465,15 +556,14 @@ int main() {
 
     constexpr double limit = 300.0;
     const double begin = ctl.now();
-    double last_tick = begin - 1;
     bool lost = false, timed_out = false;
     exec.start({});
     meter.start();
     // The body is updated when bytes came (once a millisecond at most: a
     // SIP's bytes come together) or when it has work without them
     // (ctl.next_due(): the link's timers, the commands of the last SIP), and
-    // not at the other wake-ups; the behaviors tick after each SIP, or 0.15 s
-    // after the last tick if none came.
+    // not at the other wake-ups; the behaviors tick as `pacing` says (after
+    // each SIP, or 0.15 s after the last tick if none came; or --tick-hz's).
     std::uint32_t updated_ms = board::milliseconds() - 1;
     std::uint32_t due_ms = updated_ms;
     for (;;) {
@@ -491,8 +581,7 @@ int main() {
             break;
         }
         const double t = ctl.now();
-        if ((sips != 0 && t - last_tick >= 0.05) || t - last_tick >= 0.15) {
-            last_tick = t;
+        if (pacing.due(t, sips)) {
             meter.time(firmware::part::perceive, [&] { perceive(exec.memory(), t); });
             meter.time(firmware::part::tick, [&] { exec.tick(t); });
             meter.end_cycle(t);
@@ -508,7 +597,7 @@ int main() {
                 break;
             }
         }
-        due_ms = ms + until_ms(std::min(ctl.next_due(), last_tick + 0.15) - t);
+        due_ms = ms + until_ms(std::min(ctl.next_due(), pacing.next_due()) - t);
     }
     const double task_seconds = ctl.now() - begin;
 

@@ -3,7 +3,7 @@
 # free port, or serving a pseudo-terminal with --pty), with faults: the
 # simulator stopped (SIGSTOP) or killed while the robot drives, corrupted
 # bytes, a robot that never answers, a new simulator on the same port
-# (--reconnect). fault_cases.py (Python 3, standard library only) runs one
+# (--reconnect), a link cut mid-SIP (--cut-mid-sip). fault_cases.py (Python 3, standard library only) runs one
 # case over one transport; each is one CTest test, e2e.<case>.<transport>,
 # so `ctest -j2` overlaps them (most take the task's ~46 s of real time).
 # Logs of both processes, timestamped as read: logs/<case>.<transport>.log here.
@@ -18,7 +18,8 @@ set(borg_e2e_cases
   noise:tcp,pty
   noise_in:tcp
   silent:tcp,pty
-  reconnect:tcp)
+  reconnect:tcp
+  cut_mid_sip:tcp)
 
 foreach(entry IN LISTS borg_e2e_cases)
   string(REPLACE ":" ";" parts "${entry}")
@@ -29,7 +30,7 @@ foreach(entry IN LISTS borg_e2e_cases)
     # The harness's own limit (it kills what it started and says why) is
     # below CTest's, which would leave the processes behind.
     set(limit 200)
-    if(case MATCHES "^(freeze|kill|silent)$")
+    if(case MATCHES "^(freeze|kill|silent|cut_mid_sip)$")
       set(limit 60)
     endif()
     math(EXPR ctest_limit "${limit} + 30")

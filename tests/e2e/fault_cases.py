@@ -26,6 +26,11 @@ Cases:
   noise_in   pioneer-sim --noise-in 0.005 (bytes it receives corrupted): the
              task completes (a command the client sends once and never again,
              such as ENABLE 1 or GRIPPER, may be lost: then it does not).
+  cut_mid_sip  (tcp only) pioneer-sim --cut-mid-sip 50: SIP 50 of the session (5 s in,
+             the robot driving to the table) is sent half, then the connection is
+             closed: the client reports the link lost (closed), stops its behaviors
+             and exits with status 3 within 3 s of the simulator's cut line, with
+             no motion command read by the simulator after the cut.
   silent     a server that accepts (a pty nobody reads) and never answers: the
              client fails naming the address and "no answer to SYNC0 after 5
              tries" within 5 x 1 s and a margin.
@@ -566,6 +571,36 @@ def case_noise(run, flag, fraction):
         check(sum(seen.values()) > 0, f"the client's link stats show no corruption ({seen}) under {flag} {fraction}")
 
 
+CUT_SIP = 50  # cut_mid_sip: 5 s after OPEN
+
+
+def case_cut_mid_sip(run):
+    sim, robot, _ = run.start_sim(extra=["--cut-mid-sip", str(CUT_SIP), "--log-commands"])
+    client = run.start_client(robot)
+    _, cut = run.journal.wait_for(lambda l: l.who == "sim" and "fault: cut the link mid-SIP" in l.text,
+                                  START_LIMIT + CUT_SIP * 0.1 + 10.0, "the simulator's cut line", alive=client)
+    run.measure(f"the simulator: {SIM_LINE_RE.match(cut.text).group(2)}")
+    running = run.running_behaviors(until=cut.t)
+    check(any(b == "to_table" for b in running), f"the cut came when the robot was not driving to the table "
+                                                 f"(running: {', '.join(running) or 'nothing'})")
+    motion = [(c, v) for _, c, v in run.sim_commands("sim", since=None) if c in ("VEL", "RVEL")]
+    check(motion and any(v for _, v in motion[-2:]), f"the robot was not moving at the cut (last: {motion[-2:]})")
+    _, l_lost = run.journal.wait_for(lambda l: l.who == "client" and l.t >= cut.t and LINK_RE.match(l.text)
+                                     and LINK_RE.match(l.text).group(2) != "connected", EXIT_AFTER_LOSS,
+                                     "the client's link status after the cut", alive=client)
+    m = LINK_RE.match(l_lost.text)
+    run.measure(f"cut -> client's 'link {m.group(2)}': {l_lost.t - cut.t:.3f} s")
+    check(m.group(3).strip(), "the link line has no message")
+    run.require_failed_exit(client, ("closed", "sip_lost"), EXIT_AFTER_LOSS + 5.0, cut.t, "cut")
+    took = client.exited_at - cut.t
+    check(took <= EXIT_AFTER_LOSS, f"the client exited {took:.2f} s after the cut, more than {EXIT_AFTER_LOSS} s")
+    run.require_stops(running, l_lost.t, "cut")
+    code = sim.wait(5.0, "the simulator's stop after its cut")
+    check(code == 0, f"the simulator's exit status after the cut is {code}, not 0")
+    after = [(c, v) for l, c, v in run.sim_commands("sim", since=cut.t) if l.t > cut.t]
+    check(not after, f"the simulator read commands after its cut: {after[:5]}")
+
+
 def case_silent(run):
     if run.args.transport == "tcp":
         server = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
@@ -644,6 +679,7 @@ CASES = {
     "noise": (lambda run: case_noise(run, "--noise", 0.01), ("tcp", "pty")),
     "noise_in": (lambda run: case_noise(run, "--noise-in", 0.005), ("tcp", "pty")),
     "silent": (case_silent, ("tcp", "pty")),
+    "cut_mid_sip": (case_cut_mid_sip, ("tcp",)),
     "reconnect": (case_reconnect, ("tcp",)),
 }
 

@@ -45,7 +45,11 @@ set_tests_properties(firmware_footprint PROPERTIES LABELS firmware TIMEOUT 900)
 # firmware.qemu_task, firmware.qemu_noise, firmware.qemu_sim_gone: robot.elf (built by
 # firmware_footprint's build, the fixture firmware_build) on QEMU's mps2-an386 against
 # pioneer-sim over TCP, run by qemu_run.py (see its top): the task done as the simulator
-# reports it, the same on a noisy line, and a simulator killed mid-run.
+# reports it, the same on a noisy line, and a simulator killed mid-run. firmware.qemu_cut_mid_sip,
+# _cut_at_grip, _cut_in_handshake: pioneer-sim cuts the link (--cut-mid-sip, --cut-after-command)
+# while the robot drives, as it closes the gripper, and in the handshake; firmware.qemu_rate_5hz,
+# _rate_sim_50ms: the task at another tick rate (-append "--tick-hz 5") and SIP cycle (--cycle-ms 50);
+# firmware.qemu_bad_tick_rate: a refused command line (exit 4).
 find_program(BORG_QEMU_SYSTEM_ARM qemu-system-arm)
 find_package(Python3 COMPONENTS Interpreter)
 if(NOT BORG_QEMU_SYSTEM_ARM OR NOT Python3_Interpreter_FOUND)
@@ -54,7 +58,7 @@ if(NOT BORG_QEMU_SYSTEM_ARM OR NOT Python3_Interpreter_FOUND)
   return()
 endif()
 set_tests_properties(firmware_footprint PROPERTIES FIXTURES_SETUP firmware_build)
-foreach(case task noise sim_gone)
+foreach(case task noise sim_gone cut_mid_sip cut_at_grip cut_in_handshake rate_5hz rate_sim_50ms bad_tick_rate)
   add_test(NAME firmware.qemu_${case}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/qemu_run.py --case ${case}
       --sim $<TARGET_FILE:pioneer-sim>
