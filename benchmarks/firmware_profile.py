@@ -55,6 +55,7 @@ import tempfile
 import time
 
 # The process reader of the firmware tests (tests/firmware/qemu_run.py).
+sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "firmware"))
 from qemu_run import proc_lines  # noqa: E402
 
@@ -253,6 +254,7 @@ class profile:
         self.cur_calls = []  # the wake-up under way: (function entered, the function it was entered from)
         self.calls = ({}, {})  # per category: (function, caller) -> entries
         self.entry_fn = []  # per block: the function it starts, or None
+        self.pushed = False  # the last block's execution was counted as a call
         self.last_fn = []  # per block: the function of its last instruction
         self.cur_sips = self.cur_ticks = 0
         self.prev_sip = False  # the last wake-up decoded a SIP
@@ -294,8 +296,12 @@ class profile:
                     self.cur_ticks += 1
             self.cur.append(t)
             e = self.entry_fn[t]
+            self.pushed = False
             if e is not None:
-                self.cur_calls.append((e, self.last_fn[self.last] if self.last is not None else self.fns.unknown))
+                caller = self.last_fn[self.last] if self.last is not None else self.fns.unknown
+                if caller != e:  # not a fall-through from one entry point into another (__aeabi_cdrcmple)
+                    self.cur_calls.append((e, caller))
+                    self.pushed = True
             self.last = t
         elif c == b"0":  # 0x0000b29c:  4684       mov      ip, r0
             if self.pending is not None and ln.startswith(b"0x"):
@@ -310,8 +316,9 @@ class profile:
                 t = self.tid.get(ln.split(b" ")[6])
                 if t is not None and self.cur and self.cur[-1] == t:
                     self.cur.pop()
-                    if self.entry_fn[t] is not None and self.cur_calls:
+                    if self.pushed:
                         self.cur_calls.pop()
+                        self.pushed = False
                     self.stopped += 1
                     k = self.kind.get(t)
                     if k == "sip":
