@@ -17,6 +17,7 @@ borg_add_doctest(test_body_client
     test_sonar_memory.cpp
     test_executive.cpp
     test_hostile_server.cpp
+    test_next_due.cpp
   LABELS body
   LIBRARIES Threads::Threads)
 borg_generate(TARGET test_body_client CONFIG behaviors.config ${BORG_PIONEER_CONFIG} NAMESPACE bc)

@@ -35,7 +35,8 @@
 //
 // A loop that sleeps between interrupts (an MCU) need not update at every
 // wake-up: next_due() says when update() has work with no new byte (the
-// connection's timers, the SIP's commands still to go), so
+// connection's timers, the SIP's commands still to go, robot.connected
+// stamped again a robot cycle after the last update), so
 //   if (bytes_came || body.now() >= body.next_due()) body.update(memory);
 // does the same as updating every time, for a fraction of the cost.
 //
@@ -159,15 +160,17 @@ public:
     [[nodiscard]] std::uint64_t packets_sent() const noexcept { return packets_sent_; }
     /// When update() has work to do if no byte arrives: at once while the
     /// last SIP's commands are still to go out (they go in the update after
-    /// the SIP's), else the connection's next_due(); and while no SIPs flow
-    /// (connecting, lost, closed), one robot cycle (0.1 s) after the last
-    /// update, so that robot.connected stays as fresh in memory as SIPs keep
-    /// it. +infinity without a connection.
+    /// the SIP's), else the connection's next_due(); and at the latest one
+    /// robot cycle (0.1 s) after the last update, so that robot.connected,
+    /// which every update(memory) stamps, is never more than a cycle older
+    /// than an update at every wake-up keeps it. SIPs flowing do that on
+    /// their own; this is for when they do not (connecting, lost, closed,
+    /// and the sip_timeout before a loss is declared, when the status is
+    /// still connected). +infinity without a connection.
     [[nodiscard]] seconds next_due() const noexcept {
         if (!conn_) return std::numeric_limits<seconds>::infinity();
         if (sip_pending_) return last_now_;
         const seconds due = conn_->next_due();
-        if (last_status_ == link_status::connected) return due;
         const seconds refresh = last_now_ + 0.1;
         return refresh < due ? refresh : due;
     }
