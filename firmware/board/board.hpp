@@ -93,6 +93,8 @@ void init() noexcept;
 std::size_t serial_write(const std::uint8_t* data, std::size_t n) noexcept;
 /// True when bytes wait in the receive ring.
 [[nodiscard]] bool serial_readable() noexcept;
+/// How many bytes wait in the receive ring.
+[[nodiscard]] std::size_t serial_pending() noexcept;
 /// "UART0": the port, for messages.
 [[nodiscard]] std::string_view serial_name() noexcept;
 [[nodiscard]] serial_counts serial_stats() noexcept;

@@ -24,6 +24,7 @@
 // ring as each byte leaves.
 #include <atomic>
 #include <cstdint>
+#include <cstring>
 
 #include "board.hpp"
 
@@ -245,7 +246,8 @@ std::uint32_t milliseconds() noexcept { return ms_count.load(std::memory_order_r
 
 double now() noexcept {
     const std::uint64_t c = cycles();
-    return static_cast<double>(c) / core_hz;
+    constexpr double seconds_per_cycle = 1.0 / core_hz;  // a multiply (monotonic): a double divide costs ~500 instructions here
+    return static_cast<double>(c) * seconds_per_cycle;
 }
 
 std::uint64_t cycles() noexcept {
@@ -319,11 +321,14 @@ std::size_t stack_depth_since(std::uintptr_t mark, std::size_t bytes) noexcept {
 std::uint32_t core_clock_hz() noexcept { return core_hz; }
 
 std::size_t serial_read(std::uint8_t* out, std::size_t n) noexcept {
-    std::uint32_t tail = rx_ring.tail.load(std::memory_order_relaxed);
+    const std::uint32_t tail = rx_ring.tail.load(std::memory_order_relaxed);
     const std::uint32_t head = rx_ring.head.load(std::memory_order_acquire);
-    std::size_t k = 0;
-    while (k != n && tail != head) out[k++] = rx_ring.bytes[tail++ & mask];
-    rx_ring.tail.store(tail, std::memory_order_release);
+    const std::size_t k = head - tail < n ? head - tail : n;
+    const std::size_t at = tail & mask;
+    const std::size_t first = k < board::serial_capacity - at ? k : board::serial_capacity - at;  // up to the ring's end
+    std::memcpy(out, rx_ring.bytes + at, first);
+    std::memcpy(out + first, rx_ring.bytes, k - first);
+    rx_ring.tail.store(tail + static_cast<std::uint32_t>(k), std::memory_order_release);
     return k;
 }
 
@@ -341,6 +346,10 @@ std::size_t serial_write(const std::uint8_t* data, std::size_t n) noexcept {
 
 bool serial_readable() noexcept {
     return rx_ring.head.load(std::memory_order_acquire) != rx_ring.tail.load(std::memory_order_relaxed);
+}
+
+std::size_t serial_pending() noexcept {
+    return rx_ring.head.load(std::memory_order_acquire) - rx_ring.tail.load(std::memory_order_relaxed);
 }
 
 std::string_view serial_name() noexcept { return "UART0"; }

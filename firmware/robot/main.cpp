@@ -559,19 +559,27 @@ int main() {
     bool lost = false, timed_out = false;
     exec.start({});
     meter.start();
-    // The body is updated when bytes came (once a millisecond at most: a
-    // SIP's bytes come together) or when it has work without them
-    // (ctl.next_due(): the link's timers, the commands of the last SIP), and
-    // not at the other wake-ups; the behaviors tick as `pacing` says (after
-    // each SIP, or 0.15 s after the last tick if none came; or --tick-hz's).
-    std::uint32_t updated_ms = board::milliseconds() - 1;
-    std::uint32_t due_ms = updated_ms;
+    // The body is updated when bytes came and the line then stayed quiet
+    // for a millisecond (a SIP's bytes come together: the whole packet is
+    // decoded in one update, as a UART's idle-line interrupt would have it),
+    // or the receive ring is half full, or when the body has work without
+    // bytes (ctl.next_due(): the link's timers, the commands of the last
+    // SIP); not at the other wake-ups. The behaviors tick as `pacing` says
+    // (after each SIP, or 0.15 s after the last tick if none came; or
+    // --tick-hz's).
+    std::uint32_t due_ms = board::milliseconds();
+    std::uint32_t rx_seen = board::serial_stats().rx_bytes, rx_at = due_ms;
     for (;;) {
         board::wait_for_interrupt();
         const std::uint32_t ms = board::milliseconds();
-        const bool bytes = ms != updated_ms && board::serial_readable();
+        const std::uint32_t rx = board::serial_stats().rx_bytes;
+        if (rx != rx_seen) {
+            rx_seen = rx;
+            rx_at = ms;
+        }
+        const bool bytes = board::serial_readable() &&
+                           (ms - rx_at >= 2 || board::serial_pending() >= board::serial_capacity / 2);
         if (!bytes && static_cast<std::int32_t>(ms - due_ms) < 0) continue;
-        updated_ms = ms;
         std::size_t sips = 0;
         meter.time_update([&] { return sips = ctl.update(exec.memory()); });
         watch();
@@ -580,7 +588,7 @@ int main() {
             lost = true;
             break;
         }
-        const double t = ctl.now();
+        const double t = ctl.pioneer(0).updated_at();  // the update's time (no other clock reading)
         if (pacing.due(t, sips)) {
             meter.time(firmware::part::perceive, [&] { perceive(exec.memory(), t); });
             meter.time(firmware::part::tick, [&] { exec.tick(t); });

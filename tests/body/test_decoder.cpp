@@ -285,6 +285,30 @@ TEST_CASE("decoder: the stream fed whole, byte by byte or in random pieces decod
     CHECK(whole.d.stats().dropped() > 0);
 }
 
+TEST_CASE("decoder: long packets, damaged and among headers, fed whole (more than the buffer at once) or byte by byte") {
+    borg::select::splitmix64 rng{99};
+    bytes stream;
+    for (int i = 0; i != 300; ++i) {
+        arcos::packet_writer w{static_cast<std::uint8_t>(rng.below(256)), 255};
+        const auto len = rng.below(253);
+        for (std::uint64_t k = 0; k != len; ++k) w.u8(static_cast<std::uint8_t>(rng.below(256)));
+        auto p = of(*w.finish());
+        if (rng.below(3) == 0) p[rng.below(p.size())] = rng.below(2) ? 0xFA : static_cast<std::uint8_t>(rng.below(256));
+        if (rng.below(4) == 0) p.resize(rng.below(p.size()));  // cut short
+        stream.insert(stream.end(), p.begin(), p.end());
+        if (rng.below(3) == 0) stream.push_back(0xFA);
+    }
+    run whole, single;
+    whole.feed(stream, 0.0);
+    for (const auto b : stream) single.d.feed(b, 0.0, single.got);
+    whole.d.poll(1.0, whole.got);
+    single.d.poll(1.0, single.got);
+    CHECK(whole.got.packets.size() > 100);
+    CHECK(whole.got.packets == single.got.packets);
+    CHECK(whole.d.stats() == single.d.stats());
+    CHECK(whole.d.stats().bad_checksum > 0);
+}
+
 TEST_CASE("decoder: good packets among junk without 0xFA all come through, the junk counted exactly") {
     borg::select::splitmix64 rng{7};
     bytes stream;

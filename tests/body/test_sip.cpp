@@ -6,8 +6,11 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
+#include <boost/pfr.hpp>
 #include <doctest/doctest.h>
 
 #include "arcos_test_util.hpp"
@@ -416,6 +419,71 @@ TEST_CASE("decode: bad SIPs leave the state alone") {
     bytes[bytes.size() - 1] = static_cast<std::uint8_t>(sum & 0xFF);
     CHECK(arcos::decode_sip(view_of(bytes), arcos::p3dx_sh, s) == arcos::sip_status::ok);
     CHECK(s.type == 0x3C);
+}
+
+namespace {
+
+/// Field I of two robot states equal (the sonar readings member by member).
+template <class T>
+void check_same_field(const T& a, const T& b, std::size_t index) {
+    CAPTURE(index);
+    if constexpr (std::is_same_v<T, std::array<arcos::sonar_reading, arcos::max_sonar>>) {
+        for (std::size_t i = 0; i != a.size(); ++i) {
+            CAPTURE(i);
+            CHECK(a[i].range == b[i].range);
+            CHECK(a[i].fresh == b[i].fresh);
+            CHECK(a[i].seen == b[i].seen);
+            CHECK(a[i].raw == b[i].raw);
+        }
+    } else {
+        CHECK(a == b);
+    }
+}
+template <std::size_t... I>
+void check_same_state(const arcos::robot_state& a, const arcos::robot_state& b, std::index_sequence<I...>) {
+    (check_same_field(boost::pfr::get<I>(a), boost::pfr::get<I>(b), I), ...);
+}
+
+}  // namespace
+
+TEST_CASE("decode: every field is rewritten: a short SIP over a full state is the short SIP over a fresh one") {
+    // The full SIP: every optional field, sonar, odd bits; then one without a tail or sonar.
+    arcos::robot_report r;
+    r.x = 1.5;
+    r.battery = 12.3;
+    r.left_stall = true;
+    r.front_bumpers = 3;
+    r.grip_state = 0x12;
+    r.digin = 0x08;
+    r.charge = arcos::charge_state::bulk;
+    r.fault_flags = 7;
+    r.lat_vel = 0.2;
+    r.temperature = -5;
+    r.state_of_charge = 80;
+    r.uc_time = 123456;
+    r.flags3 = 0xABCD;
+    arcos::set_motion(r, 0.3, 0.2, arcos::p3dx_sh);
+    const std::vector<arcos::sonar_out> sonar{{3, 1.25}, {4, 0.5}, {31, 2.0}};
+    const auto full = arcos::encode_sip(r, arcos::p3dx_sh, sonar, arcos::sip_layout::full);
+    auto bare = sip_head(100, 200, 300, 0, 0, 110);
+    bare.u8(1).u8(4).u16(700);  // one reading, no tail
+    const auto short_sip = bare.finish();
+    REQUIRE(short_sip);
+
+    arcos::robot_state over;  // the full SIP first, then the short one
+    REQUIRE(arcos::decode_sip(full.pkt.view(), arcos::p3dx_sh, over) == arcos::sip_status::ok);
+    REQUIRE(over.tail_fields == arcos::sip_tail_count);
+    REQUIRE(arcos::decode_sip(short_sip->view(), arcos::p3dx_sh, over) == arcos::sip_status::ok);
+
+    arcos::robot_state fresh;  // the same sonar history, then the short SIP
+    fresh.sonar = over.sonar;
+    REQUIRE(arcos::decode_sip(short_sip->view(), arcos::p3dx_sh, fresh) == arcos::sip_status::ok);
+    check_same_state(over, fresh, std::make_index_sequence<boost::pfr::tuple_size_v<arcos::robot_state>>{});
+    CHECK(over.tail_fields == 0);
+    CHECK(over.sonar[3].seen);
+    CHECK_FALSE(over.sonar[3].fresh);  // from the full SIP: kept, not fresh
+    CHECK(over.sonar[4].fresh);
+    CHECK(over.sonar[4].raw == 700);
 }
 
 TEST_CASE("decode: a tail field cut short ends the tail") {

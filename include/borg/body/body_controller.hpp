@@ -158,6 +158,8 @@ public:
     }
     /// Packets the merger sent in the last cycles (since construction).
     [[nodiscard]] std::uint64_t packets_sent() const noexcept { return packets_sent_; }
+    /// The time of the last update() (its connection's clock, read once per update).
+    [[nodiscard]] seconds updated_at() const noexcept { return last_now_; }
     /// When update() has work to do if no byte arrives: at once while the
     /// last SIP's commands are still to go out (they go in the update after
     /// the SIP's), else the connection's next_due(); and at the latest one
@@ -182,7 +184,7 @@ public:
     std::size_t update() noexcept {
         if (!conn_) return 0;
         const std::size_t sips = conn_->update();
-        const seconds now = conn_->now();
+        const seconds now = conn_->updated_at();
         last_now_ = now;
         const link_status st = conn_->status();
         if (st == link_status::sip_lost && last_status_ == link_status::connected) commands_.robot_was_stopped(now);
@@ -312,7 +314,7 @@ public:
 private:
     template <class Memory, std::size_t... I>
     void write_units(Memory& memory, const std::array<std::size_t, N>& before_sips, std::index_sequence<I...>) noexcept {
-        const seconds now = this->now();
+        const seconds now = units_[N - 1].updated_at();  // the last clock reading of the update: no other one
         (write_unit<I>(memory, units_[I].state().sips != before_sips[I], now), ...);
     }
 

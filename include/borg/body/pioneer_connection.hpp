@@ -220,6 +220,9 @@ public:
     /// The connection's time: what its timers and state().last_sip_at are
     /// on; tick the executive with it.
     [[nodiscard]] seconds now() const noexcept { return clock_(); }
+    /// The time the last update() (or connect step) read from the clock:
+    /// what its SIPs and timers were stamped with, without another reading.
+    [[nodiscard]] seconds updated_at() const noexcept { return now_; }
     [[nodiscard]] const Clock& clock() const noexcept { return clock_; }
 
     // ------------------------------------------------------------ connecting

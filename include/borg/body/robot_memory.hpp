@@ -40,6 +40,7 @@
 // robot_keys.hpp's robot_key_names lists the names above.
 #pragma once
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <type_traits>
@@ -103,21 +104,31 @@ enum class sonar_group : std::uint8_t { front, left, rear, right };
     return sonar_group::rear;
 }
 
-/// The nearest range (m) of the discs of `g` read in the last SIP and
-/// seen at all; NaN if none of the group was read in the last SIP.
-[[nodiscard]] inline double nearest_sonar(const pioneer_state& s, sonar_group g) noexcept {
-    if (!s.params) return std::nan("");
+/// The nearest range (m) of each group's discs (indexed by sonar_group)
+/// seen at all, for the groups with a disc read in the last SIP; NaN for
+/// the others. One pass over the discs, readings ordered by their raw value.
+[[nodiscard]] inline std::array<double, 4> nearest_sonars(const pioneer_state& s) noexcept {
+    std::array<double, 4> out{std::nan(""), std::nan(""), std::nan(""), std::nan("")};
+    if (!s.params) return out;
     const auto poses = s.params->sonar;
-    bool fresh = false;
-    double best = std::nan("");
+    std::array<const arcos::sonar_reading*, 4> best{};
+    std::array<bool, 4> fresh{};
     for (std::size_t i = 0; i != poses.size() && i != arcos::max_sonar; ++i) {
-        if (group_of(poses[i]) != g) continue;
         const auto& r = s.sip.sonar[i];
         if (!r.seen) continue;
-        fresh = fresh || r.fresh;
-        if (std::isnan(best) || r.range < best) best = r.range;
+        const auto g = static_cast<std::size_t>(group_of(poses[i]));
+        fresh[g] = fresh[g] || r.fresh;
+        if (!best[g] || r.raw < best[g]->raw) best[g] = &r;
     }
-    return fresh ? best : std::nan("");
+    for (std::size_t g = 0; g != out.size(); ++g)
+        if (fresh[g]) out[g] = best[g]->range;
+    return out;
+}
+
+/// The nearest range (m) of the discs of `g` seen at all, if one of them
+/// was read in the last SIP; NaN if none was.
+[[nodiscard]] inline double nearest_sonar(const pioneer_state& s, sonar_group g) noexcept {
+    return nearest_sonars(s)[static_cast<std::size_t>(g)];
 }
 
 /// Writes robot.connected alone (between SIPs, or when they stopped).
@@ -157,9 +168,16 @@ void write_robot_state(Memory& memory, const pioneer_state& s, seconds now) noex
         write_if_declared<"gripper.beam", Prefix>(memory, (r.digin & arcos::digin_inner_beam) != 0, now);
         write_if_declared<"gripper.outer_beam", Prefix>(memory, (r.digin & arcos::digin_outer_beam) != 0, now);
     }
+    using schema = typename Memory::schema;
+    constexpr bool any_sonar_group = !std::is_void_v<find_key_t<schema, join(Prefix, fixed_string{"sonar.front"})>> ||
+                                     !std::is_void_v<find_key_t<schema, join(Prefix, fixed_string{"sonar.rear"})>> ||
+                                     !std::is_void_v<find_key_t<schema, join(Prefix, fixed_string{"sonar.left"})>> ||
+                                     !std::is_void_v<find_key_t<schema, join(Prefix, fixed_string{"sonar.right"})>>;
+    std::array<double, 4> nearest{};
+    if constexpr (any_sonar_group) nearest = nearest_sonars(s);
     const auto sonar = [&]<fixed_string Name>(sonar_group g) {
-        if constexpr (!std::is_void_v<find_key_t<typename Memory::schema, join(Prefix, Name)>>) {
-            const double d = nearest_sonar(s, g);
+        if constexpr (!std::is_void_v<find_key_t<schema, join(Prefix, Name)>>) {
+            const double d = nearest[static_cast<std::size_t>(g)];
             if (!std::isnan(d)) write_if_declared<Name, Prefix>(memory, d, now);
         }
     };

@@ -108,9 +108,18 @@ public:
     template <class OnPacket>
     constexpr void feed(byte_span bytes, seconds now, OnPacket&& on_packet) {
         expire(now, on_packet);
-        for (const std::uint8_t b : bytes) {
-            buf_[len_++] = b;  // drain() leaves at most max_packet_size - 1 bytes
-            last_byte_ = now;
+        if (bytes.empty()) return;
+        last_byte_ = now;
+        // As many bytes as the buffer takes, then every decision they allow:
+        // the same packets and counts as one byte at a time (drain() decides
+        // on the bytes held, whatever follows them), for far fewer passes.
+        std::size_t i = 0;
+        while (i != bytes.size()) {
+            const std::size_t room = buf_.size() - len_;  // >= 1: drain() leaves at most max_packet_size - 1 bytes
+            const std::size_t n = room < bytes.size() - i ? room : bytes.size() - i;
+            for (std::size_t k = 0; k != n; ++k) buf_[len_ + k] = bytes[i + k];
+            len_ += n;
+            i += n;
             drain(on_packet);
         }
     }

@@ -13,6 +13,7 @@
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <numbers>
 
 #include "borg/body/arcos/robot_params.hpp"
@@ -63,7 +64,8 @@ public:
 
     [[nodiscard]] constexpr bool started() const noexcept { return started_; }
     [[nodiscard]] constexpr pose current() const noexcept {
-        return {x_units_ * conv_ / 1000.0, y_units_ * conv_ / 1000.0,
+        return {static_cast<double>(x_units_) * conv_ * detail::per_thousand,
+                static_cast<double>(y_units_) * conv_ * detail::per_thousand,
                 detail::normalize_angle(static_cast<double>(last_th_) * angle_conv_)};
     }
     /// The heading with whole turns counted (rad, continuous).
@@ -80,11 +82,19 @@ private:
         if (d < -wrap_threshold) d += counter_range;
         return d;
     }
-    static constexpr std::int32_t unwrap_angle(std::int32_t d, const robot_params& p) noexcept {
-        // Units per revolution: 4096 for every Pioneer.
-        const double per_rev = p.angle_conv > 0 ? 2 * std::numbers::pi / p.angle_conv : 4096.0;
-        if (!(per_rev >= 16 && per_rev <= 65536)) return d;
-        const auto rev = static_cast<std::int32_t>(per_rev + 0.5);
+    /// Units per revolution for angle_conv (4096 for every Pioneer); 0 if absurd.
+    static constexpr std::int32_t units_per_rev(double angle_conv) noexcept {
+        const double per_rev = angle_conv > 0 ? 2 * std::numbers::pi / angle_conv : 4096.0;
+        if (!(per_rev >= 16 && per_rev <= 65536)) return 0;
+        return static_cast<std::int32_t>(per_rev + 0.5);
+    }
+    constexpr std::int32_t unwrap_angle(std::int32_t d, const robot_params& p) noexcept {
+        if (p.angle_conv != rev_for_) {  // a divide: once per robot, not per SIP
+            rev_for_ = p.angle_conv;
+            rev_ = units_per_rev(p.angle_conv);
+        }
+        const std::int32_t rev = rev_;
+        if (rev == 0) return d;
         while (d >= rev / 2) d -= rev;
         while (d < -rev / 2) d += rev;
         return d;
@@ -99,6 +109,8 @@ private:
     std::int64_t th_units_ = 0;
     double conv_ = 1.0;
     double angle_conv_ = 0.001534;
+    double rev_for_ = std::numeric_limits<double>::quiet_NaN();  // the angle_conv rev_ is for (NaN: none yet)
+    std::int32_t rev_ = 0;
 };
 
 }  // namespace borg::body::arcos

@@ -275,10 +275,18 @@ public:
     /// True once a read asked for more bytes than remained.
     [[nodiscard]] constexpr bool overrun() const noexcept { return overrun_; }
 
-    constexpr std::uint8_t u8() noexcept { return static_cast<std::uint8_t>(take(1)); }
-    constexpr std::int8_t i8() noexcept { return static_cast<std::int8_t>(take(1)); }
-    constexpr std::uint16_t u16() noexcept { return static_cast<std::uint16_t>(take(2)); }
-    constexpr std::int16_t i16() noexcept { return static_cast<std::int16_t>(take(2)); }
+    constexpr std::uint8_t u8() noexcept {
+        if (pos_ >= data_.size()) return static_cast<std::uint8_t>(take(1));  // overrun
+        return data_[pos_++];
+    }
+    constexpr std::int8_t i8() noexcept { return static_cast<std::int8_t>(u8()); }
+    constexpr std::uint16_t u16() noexcept {
+        if (data_.size() - pos_ < 2) return static_cast<std::uint16_t>(take(2));  // overrun
+        const auto v = static_cast<std::uint16_t>(data_[pos_] | (data_[pos_ + 1] << 8));
+        pos_ += 2;
+        return v;
+    }
+    constexpr std::int16_t i16() noexcept { return static_cast<std::int16_t>(u16()); }
     constexpr std::uint32_t u32() noexcept { return take(4); }
     constexpr std::int32_t i32() noexcept { return static_cast<std::int32_t>(take(4)); }
 

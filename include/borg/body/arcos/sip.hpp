@@ -103,9 +103,10 @@ inline constexpr std::array<std::uint8_t, sip_tail_count> sip_tail_sizes{1, 1, 1
 inline constexpr std::size_t max_sonar = 32;
 
 struct sonar_reading {
-    double range = 0;    // m
-    bool fresh = false;  // read in the last SIP
-    bool seen = false;   // read in some SIP
+    double range = 0;       // m
+    bool fresh = false;     // read in the last SIP
+    bool seen = false;      // read in some SIP
+    std::uint16_t raw = 0;  // the range as sent (range_conv units): orders readings without a double compare
 };
 
 [[nodiscard]] constexpr bool is_sip_type(std::uint8_t type) noexcept { return (type & 0xF0) == 0x30; }
@@ -188,7 +189,7 @@ namespace detail {
 [[nodiscard]] constexpr double normalize_angle(double a) noexcept {
     constexpr double two_pi = 2 * std::numbers::pi;
     if (!(a == a) || a > 1e15 || a < -1e15) return 0;  // NaN or absurd
-    const double turns = a / two_pi;
+    const double turns = a * (1 / two_pi);  // a multiplication: the loops below correct a turn off by one
     a -= static_cast<double>(static_cast<std::int64_t>(turns < 0 ? turns - 0.5 : turns + 0.5)) * two_pi;
     while (a > std::numbers::pi) a -= two_pi;
     while (a <= -std::numbers::pi) a += two_pi;
@@ -196,6 +197,12 @@ namespace detail {
 }
 
 inline constexpr double deg = std::numbers::pi / 180.0;
+
+// The unit conversions multiply by these: a double divide is a 560-instruction
+// library call on a core without a double-precision FPU (a Cortex-M4F), a
+// multiply 34, and the results differ from a division's by 1 ulp at most.
+inline constexpr double per_thousand = 1e-3;  // mm -> m
+inline constexpr double per_ten = 0.1;        // decivolts -> V, ...
 
 }  // namespace detail
 
@@ -211,27 +218,51 @@ inline constexpr double deg = std::numbers::pi / 180.0;
         if (!r.has(fixed + 3 * count)) return sip_status::too_short;
     }
 
-    robot_state n;
-    n.sonar = s.sonar;
+    // Nothing below fails: s is rewritten in place (no copy of its 32
+    // readings), each field set from this SIP or back to its default (the
+    // test "every field is rewritten" checks each field of robot_state).
+    robot_state& n = s;
     for (auto& sr : n.sonar) sr.fresh = false;
     n.type = p.type();
+    n.rot_vel_reported = false;
+    n.battery_x10 = false;
+    n.sonar_ignored = 0;
+    n.tail_fields = 0;
+    n.grip_state = 0;
+    n.paddles = paddle_state::none;
+    n.lift = lift_state::none;
+    n.anport = 0;
+    n.analog = 0;
+    n.digin = 0;
+    n.digout = 0;
+    n.charge = arcos::charge_state::unknown;
+    n.charge_raw = -1;
+    n.fault_flags = 0;
+    n.lat_vel = 0;
+    n.temperature = 0;
+    n.state_of_charge = 0;
+    n.uc_time = 0;
+    n.flags3 = 0;
+    const double metres_per_unit = params.dist_conv * detail::per_thousand;
+    const double metres_per_s_per_unit = params.vel_conv * detail::per_thousand;
+    const double metres_per_range_unit = params.range_conv * detail::per_thousand;
 
     n.xpos = static_cast<std::uint16_t>(r.u16() & 0x7FFF);
     n.ypos = static_cast<std::uint16_t>(r.u16() & 0x7FFF);
     n.thpos = r.i16();
-    n.x = n.xpos * params.dist_conv / 1000.0;
-    n.y = n.ypos * params.dist_conv / 1000.0;
+    n.x = n.xpos * metres_per_unit;
+    n.y = n.ypos * metres_per_unit;
     n.th = detail::normalize_angle(n.thpos * params.angle_conv);
 
     const std::int16_t lvel = r.i16();
     const std::int16_t rvel = r.i16();
-    n.left_vel = lvel * params.vel_conv / 1000.0;
-    n.right_vel = rvel * params.vel_conv / 1000.0;
-    n.vel = (n.left_vel + n.right_vel) / 2.0;
+    n.left_vel = lvel * metres_per_s_per_unit;
+    n.right_vel = rvel * metres_per_s_per_unit;
+    n.vel = (n.left_vel + n.right_vel) * 0.5;
     // ARIA: rotation = (R - L) / 2 x DiffConvFactor, wheel speeds in mm/s.
-    n.rot_vel = (static_cast<double>(rvel) - lvel) * params.vel_conv / 2.0 * params.diff_conv;
+    n.rot_vel = (static_cast<double>(rvel) - lvel) * params.vel_conv * 0.5 * params.diff_conv;
 
-    n.battery = r.u8() / 10.0;
+    n.battery = r.u8() * detail::per_ten;
 
     n.stall_bumpers = r.u16();
     n.left_stall = n.stall_bumpers & 0x0001;
@@ -261,7 +292,7 @@ inline constexpr double deg = std::numbers::pi / 180.0;
             ++n.sonar_ignored;
             continue;
         }
-        n.sonar[number] = {range * params.range_conv / 1000.0, true, true};
+        n.sonar[number] = {range * metres_per_range_unit, true, true, range};
     }
 
     // The optional tail, one field at a time while it fits.
@@ -281,7 +312,7 @@ inline constexpr double deg = std::numbers::pi / 180.0;
     if (next(sip_tail::digin)) n.digin = r.u8();
     if (next(sip_tail::digout)) n.digout = r.u8();
     if (next(sip_tail::battery_x10)) {
-        n.battery = r.u16() / 10.0;
+        n.battery = r.u16() * detail::per_ten;
         n.battery_x10 = true;
     }
     if (next(sip_tail::charge_state)) {
@@ -290,17 +321,16 @@ inline constexpr double deg = std::numbers::pi / 180.0;
                                                            : arcos::charge_state::unknown;
     }
     if (next(sip_tail::rot_vel)) {
-        n.rot_vel = r.i16() / 10.0 * detail::deg;
+        n.rot_vel = r.i16() * detail::per_ten * detail::deg;
         n.rot_vel_reported = true;
     }
     if (next(sip_tail::fault_flags)) n.fault_flags = r.u16();
-    if (next(sip_tail::lat_vel)) n.lat_vel = r.i16() / 1000.0;
+    if (next(sip_tail::lat_vel)) n.lat_vel = r.i16() * detail::per_thousand;
     if (next(sip_tail::temperature)) n.temperature = r.i8();
     if (next(sip_tail::state_of_charge)) n.state_of_charge = r.u8();
     if (next(sip_tail::uc_time)) n.uc_time = r.u32();
     if (next(sip_tail::flags3)) n.flags3 = r.u32();
 
-    s = n;
     return sip_status::ok;
 }
 
