@@ -85,7 +85,8 @@ def parse_measure(console):
     for m in re.finditer(r"^measure: (cycle|call) (\w+) n (\d+) mean ([0-9.]+) max (\d+) at ([0-9.]+) s$", console,
                          re.M):
         series[m.group(2)] = (int(m.group(3)), float(m.group(4)), int(m.group(5)), float(m.group(6)))
-    for k in ("protocol", "polls", "perceive", "tick", "trace", "graph", "control", "busy", "sip_update", "other_update"):
+    for k in ("protocol", "polls", "perceive", "tick", "trace", "user", "graph", "control", "busy", "sip_update",
+              "other_update"):
         if k not in series:
             fail(f"the console has no 'measure: ... {k} n N mean M max X at T s' line", console)
     s = re.search(r"^measure: stack high_water (\d+) capacity (\d+) bytes$", console, re.M)
@@ -108,7 +109,11 @@ def parse_measure(console):
 
 
 def tool(argv):
-    r = subprocess.run(argv, capture_output=True, text=True, timeout=60)
+    """The output of a tool (nm, size) that must succeed."""
+    try:
+        r = subprocess.run(argv, capture_output=True, text=True, timeout=60)
+    except (OSError, subprocess.TimeoutExpired) as e:
+        fail(f"{' '.join(argv)} could not run: {e}")
     if r.returncode != 0:
         fail(f"{' '.join(argv)} failed: {r.stderr.strip()}")
     return r.stdout
@@ -135,6 +140,11 @@ def owner(mangled):
     if first == "borg":
         return "borg"
     if first == "robot":
+        # The implementations are the application's code, declared in the generated namespace.
+        rest = s[len(m.group(1)) + n:]
+        m2 = re.match(r"(\d+)", rest)
+        if m2 and rest[m2.end():m2.end() + int(m2.group(1))] in IMPLEMENTATIONS:
+            return "application"
         return "generated"
     if first == "_GLOBAL__N_1":
         rest = s[len(m.group(1)) + n:]
@@ -148,8 +158,26 @@ def owner(mangled):
     return "application"
 
 
+IMPLEMENTATIONS = set()  # the implementation types the generated header declares (the application's code)
+
+
+def read_implementations(elf):
+    """The names of `struct X;  // implements B` in the header generated beside robot.elf."""
+    header = os.path.join(os.path.dirname(os.path.abspath(elf)), "robot_generated", "behaviors.hpp")
+    try:
+        with open(header, encoding="utf-8") as f:
+            text = f.read()
+    except OSError as e:
+        fail(f"cannot read the generated header {header} (the implementations' names): {e}")
+    names = set(re.findall(r"^struct (\w+);\s+// implements ", text, re.M))
+    if not names:
+        fail(f"{header} declares no implementation ('struct X;  // implements B'): borg-gen's output changed")
+    return names
+
+
 def footprint(a):
     """Bytes per owner and kind (text, rodata, data, bss), from nm -S; the whole image from size -A."""
+    IMPLEMENTATIONS.update(read_implementations(a.elf))
     out = tool([a.nm, "-S", "--defined-only", a.elf])
     groups = {}
     heap = []
@@ -224,9 +252,11 @@ def main():
           f"{per_count:g} instructions (the resolution); at 168 MHz, 1 instruction per cycle assumed\n")
     print(f"| per control cycle | mean (instructions) | max (instructions) | max at | max at 168 MHz |")
     print(f"|---|---|---|---|---|")
-    rows = [("graph: exec.tick without its trace output", "graph"), ("protocol: the SIP's update and the next "
+    rows = [("graph: exec.tick without its trace output and the implementations' code", "graph"), ("protocol: the SIP's update and the next "
             "(decode, memory, commands)", "protocol"), ("polls: the other updates (bytes apart from the SIP's, the link's timers)", "polls"),
-            ("perception (firmware/robot)", "perceive"), ("trace lines (printer: vsnprintf, console)", "trace"),
+            ("perception (firmware/robot)", "perceive"),
+            ("the implementations' update and on_start (firmware/robot, inside the tick)", "user"),
+            ("trace lines (printer: vsnprintf, console)", "trace"),
             ("busy: everything not asleep in WFI", "busy")]
     for label, k in rows:
         n, mean, mx, at = series[k]

@@ -59,6 +59,9 @@ sys.dont_write_bytecode = True
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "firmware"))
 from qemu_run import proc_lines  # noqa: E402
 
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from firmware_measure import fail, tool  # noqa: E402
+
 SHIFT = 0
 SYSTICK_HZ = 1000  # board::init: SysTick at 1 kHz
 SIP_FUNCTION = "borg::body::arcos::decode_sip("
@@ -68,23 +71,6 @@ CALLEES, CALLERS = 6, 6  # the callers listed: of this many soft-float helpers, 
 GROUPS = ("libgcc soft-float (double helpers)", "other libgcc/newlib", "borg::body::arcos", "borg::body",
           "borg:: (graph and the rest)", "main", "board/firmware", "outside any symbol")
 SOFT_FLOAT = re.compile(r"^__(aeabi_(c?[df]\w*|\w*2[df]\w*)|[a-z]*(df|sf)[a-z]*\d?)$")
-
-
-def fail(msg, out=""):
-    print(f"FAIL: {msg}")
-    if out:
-        print(out)
-    sys.exit(1)
-
-
-def tool(argv):
-    try:
-        r = subprocess.run(argv, capture_output=True, text=True, timeout=60)
-    except (OSError, subprocess.TimeoutExpired) as e:
-        fail(f"{' '.join(argv)} could not run: {e}")
-    if r.returncode != 0:
-        fail(f"{' '.join(argv)} failed: {r.stderr.strip()}")
-    return r.stdout
 
 
 def nested_names(mangled):

@@ -25,7 +25,9 @@
 //   body_controller::next_due() is due);
 // - perceive; tick (exec.tick, with the trace lines its printer writes);
 //   trace (the printer's on_event inside the tick: formatting and the
-//   console); graph = tick - trace, the behavior graph alone; control =
+//   console); user (the implementations' update and on_start, which the
+//   firmware wraps in meter.time(part::user, ...): the application's code
+//   inside the tick); graph = tick - trace - user, borg's graph alone; control =
 //   graph + protocol + polls: all that borg did in the cycle;
 // - busy: the cycle's core clock not spent waiting for an interrupt (all of
 //   the above, the loop, the interrupt handlers that ran outside the wait,
@@ -62,8 +64,8 @@
 
 namespace firmware {
 
-enum class part : std::uint8_t { protocol, polls, perceive, tick, trace, graph, control };
-inline constexpr std::size_t parts = 7;
+enum class part : std::uint8_t { protocol, polls, perceive, tick, trace, user, graph, control };
+inline constexpr std::size_t parts = 8;
 
 /// Count, sum and maximum of a series of clock counts, and when the maximum came.
 struct series {
@@ -145,7 +147,8 @@ public:
     }
     /// Closes the control cycle whose tick just ended (t: the tick's time, board seconds).
     void end_cycle(double t) {
-        current_[index(part::graph)] = current_[index(part::tick)] - current_[index(part::trace)];
+        current_[index(part::graph)] =
+            current_[index(part::tick)] - current_[index(part::trace)] - current_[index(part::user)];
         current_[index(part::control)] =
             current_[index(part::graph)] + current_[index(part::protocol)] + current_[index(part::polls)];
         for (std::size_t i = 0; i != parts; ++i) {
@@ -162,7 +165,8 @@ public:
     void report(Say&& say) const {
         say("measure: %llu control cycles, counts of the %lu Hz core clock (board::cycles)\n",
             static_cast<unsigned long long>(busy_.n), static_cast<unsigned long>(board::core_clock_hz()));
-        constexpr const char* names[parts] = {"protocol", "polls", "perceive", "tick", "trace", "graph", "control"};
+        constexpr const char* names[parts] = {"protocol", "polls",  "perceive", "tick",
+                                              "trace",    "user",   "graph",    "control"};
         for (std::size_t i = 0; i != parts; ++i) line(say, "cycle", names[i], per_cycle_[i]);
         line(say, "cycle", "busy", busy_);
         line(say, "call", "sip_update", sip_update_);

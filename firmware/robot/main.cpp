@@ -211,6 +211,20 @@ struct failure_watch {
 
 }  // namespace
 
+namespace {
+
+/// Counts per control cycle (BORG_FIRMWARE_MEASURE=1; nothing otherwise): firmware/measure.hpp.
+firmware::cycle_meter<BORG_FIRMWARE_MEASURE != 0> meter;
+
+/// The implementations' own code (their update and on_start), counted apart
+/// from borg's in the measured build: it runs inside exec.tick.
+template <class F>
+void user_code(F&& f) {
+    meter.time(firmware::part::user, f);
+}
+
+}  // namespace
+
 // ------------------------------------------------------------ implementations (as examples/fetch_cup's)
 
 // Turn towards the goal, then drive straight at it; fails where a wall is in the way.
@@ -228,7 +242,8 @@ struct robot::goto_location_direct {
         }
         return false;
     }
-    void update(auto& ctx) {
+    void update(auto& ctx) { user_code([&] { step(ctx); }); }
+    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
         const vec2 goal = robot_body::where(ctx.params().location);
         if (blocked) return ctx.body().set_velocity(0, 0);
         if (s.drive(ctx, goal, 0.08)) return ctx.body().set_velocity(0, 0);
@@ -263,7 +278,8 @@ struct robot::goto_location_waypoints {
         }
         path[size++] = goal;
     }
-    void update(auto& ctx) {
+    void update(auto& ctx) { user_code([&] { step(ctx); }); }
+    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
         const vec2 goal = robot_body::where(ctx.params().location);
         if (!planned) {
             const auto p = pose_of(ctx);
@@ -281,13 +297,14 @@ struct robot::goto_location_waypoints {
 };
 
 struct robot::open_gripper_1 {
-    void on_start(auto& ctx) { ctx.body().act(OPEN); }
-    void update(auto& ctx) { ctx.body().set_velocity(0, 0); }
+    void on_start(auto& ctx) { user_code([&] { ctx.body().act(OPEN); }); }
+    void update(auto& ctx) { user_code([&] { ctx.body().set_velocity(0, 0); }); }
 };
 
 // Creep towards the cup until it breaks the inner beam (no bearing from SIPs: straight on).
 struct robot::approach_object_1 {
-    void update(auto& ctx) {
+    void update(auto& ctx) { user_code([&] { step(ctx); }); }
+    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
         const auto& m = ctx.memory();
         const auto bearing = m.value(robot::mem::cup_bearing);
         if (bearing && ctx.now() - m.written_at(robot::mem::cup_bearing) <= 0.5) {
@@ -299,20 +316,22 @@ struct robot::approach_object_1 {
 };
 
 struct robot::close_gripper_1 {
-    void on_start(auto& ctx) { ctx.body().act(CLOSE); }
-    void update(auto& ctx) { ctx.body().set_velocity(0, 0); }
+    void on_start(auto& ctx) { user_code([&] { ctx.body().act(CLOSE); }); }
+    void update(auto& ctx) { user_code([&] { ctx.body().set_velocity(0, 0); }); }
 };
 
 struct robot::grab_object_1 {
     failure_watch<1> w;
-    void update(auto& ctx) {
+    void update(auto& ctx) { user_code([&] { step(ctx); }); }
+    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
         if (w.lasting(0, ctx.child(robot::children::grab_object_1::approach).failed())) ctx.set_failed("approach failed");
     }
 };
 
 struct robot::walk_and_grab_1 {
     failure_watch<2> w;
-    void update(auto& ctx) {
+    void update(auto& ctx) { user_code([&] { step(ctx); }); }
+    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
         if (w.lasting(0, ctx.child(robot::children::walk_and_grab_1::grab).failed())) ctx.set_failed("grab failed");
         if (w.lasting(1, ctx.child(robot::children::walk_and_grab_1::walk_to_kitchen).failed()))
             ctx.set_failed("walk_to_kitchen failed");
@@ -321,7 +340,8 @@ struct robot::walk_and_grab_1 {
 
 struct robot::fetch_cup_1 {
     failure_watch<2> w;
-    void update(auto& ctx) {
+    void update(auto& ctx) { user_code([&] { step(ctx); }); }
+    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
         if (w.lasting(0, ctx.child(robot::children::fetch_cup_1::to_table).failed())) ctx.set_failed("to_table failed");
         if (w.lasting(1, ctx.child(robot::children::fetch_cup_1::deliver).failed())) ctx.set_failed("deliver failed");
     }
@@ -362,8 +382,6 @@ void print_event(const borg::trace_event& e) {
     }
 }
 
-/// Counts per control cycle (BORG_FIRMWARE_MEASURE=1; nothing otherwise): firmware/measure.hpp.
-firmware::cycle_meter<BORG_FIRMWARE_MEASURE != 0> meter;
 
 void printer::on_event(const borg::trace_event& e) {
     meter.time(firmware::part::trace, [&] { print_event(e); });

@@ -53,7 +53,7 @@ struct robot_params {
     std::uint8_t rear_bumpers = 0;   // whether a bump ring is fitted is another matter)
     std::span<const sonar_pose> sonar{};
 
-    [[nodiscard]] constexpr double max_velocity_si() const noexcept { return max_velocity / 1000.0; }  // m/s
+    [[nodiscard]] constexpr double max_velocity_si() const noexcept { return max_velocity * 1e-3; }  // m/s (a multiply: no divide per command cycle)
     [[nodiscard]] constexpr double max_rot_velocity_si() const noexcept {                              // rad/s
         return max_rot_velocity * (std::numbers::pi / 180.0);
     }

@@ -188,6 +188,7 @@ namespace detail {
 /// An angle in (-pi, pi].
 [[nodiscard]] constexpr double normalize_angle(double a) noexcept {
     constexpr double two_pi = 2 * std::numbers::pi;
+    if (a <= std::numbers::pi && a > -std::numbers::pi) return a;  // already: two compares, no arithmetic
     if (!(a == a) || a > 1e15 || a < -1e15) return 0;  // NaN or absurd
     const double turns = a * (1 / two_pi);  // a multiplication: the loops below correct a turn off by one
     a -= static_cast<double>(static_cast<std::int64_t>(turns < 0 ? turns - 0.5 : turns + 0.5)) * two_pi;
