@@ -28,7 +28,7 @@ namespace borg {
 /// A failed child and its reasons (the seed's get_all_exceptions_behaviors()).
 struct failed_child {
     std::string_view name;
-    std::span<const failure_reason> reasons;  // an exception's text, "timeout", or set_failed's reason
+    failure_view reasons;  // an exception's text, "timeout", or set_failed's reason
     friend constexpr bool operator==(const failed_child& a, const failed_child& b) noexcept {
         return a.name == b.name;
     }
@@ -43,7 +43,7 @@ struct missing_child {
     [[nodiscard]] constexpr bool finished() const noexcept { return false; }
     [[nodiscard]] constexpr bool running() const noexcept { return false; }
     [[nodiscard]] constexpr bool failed() const noexcept { return false; }
-    [[nodiscard]] constexpr std::span<const failure_reason> reasons() const noexcept { return {}; }
+    [[nodiscard]] constexpr failure_view reasons() const noexcept { return {}; }
     [[nodiscard]] constexpr no_child_params params() const noexcept { return {}; }
     [[nodiscard]] constexpr std::string_view implementation_name() const noexcept { return {}; }
     constexpr void set_params(const auto&) noexcept {}
@@ -65,7 +65,7 @@ public:
     [[nodiscard]] constexpr bool finished() const noexcept { return instance_.status() == status::finished; }
     [[nodiscard]] constexpr bool running() const noexcept { return instance_.status() == status::running; }
     [[nodiscard]] constexpr bool failed() const noexcept { return instance_.failed(); }
-    [[nodiscard]] constexpr const auto& reasons() const noexcept { return instance_.reasons(); }
+    [[nodiscard]] constexpr failure_view reasons() const noexcept { return instance_.reasons(); }
     [[nodiscard]] constexpr const params_type& params() const noexcept { return instance_.params(); }
     [[nodiscard]] constexpr std::string_view implementation_name() const noexcept {
         return instance_.implementation_name();
@@ -125,7 +125,7 @@ public:
     [[nodiscard]] constexpr auto get_all_exceptions_behaviors() const noexcept {
         fixed_list<failed_child, child_count> out;
         state_.children.apply([&](const auto&... c) {
-            ((c.failed() ? out.push_back({c.name(), {c.reasons().begin(), c.reasons().size()}}) : void()), ...);
+            ((c.failed() ? out.push_back({c.name(), c.reasons()}) : void()), ...);
         });
         return out;
     }

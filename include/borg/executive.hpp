@@ -47,7 +47,7 @@ struct instance_info {
     bool failed = false;
     std::size_t depth = 0;            // 0 for the root
     std::uint32_t id = 0;
-    std::span<const failure_reason> reasons;  // why the failed flag is set, in the order it happened
+    failure_view reasons;  // why the failed flag is set, in the order it happened
 };
 
 /// Runs the behavior graph below Root. Body is what implementations drive
@@ -125,7 +125,7 @@ public:
 
     [[nodiscard]] constexpr borg::status status() const noexcept { return root_.status(); }
     [[nodiscard]] constexpr bool failed() const noexcept { return root_.failed(); }
-    [[nodiscard]] constexpr const auto& reasons() const noexcept { return root_.reasons(); }
+    [[nodiscard]] constexpr failure_view reasons() const noexcept { return root_.reasons(); }
     [[nodiscard]] constexpr const behavior_instance<Root>& root() const noexcept { return root_; }
     [[nodiscard]] constexpr std::uint64_t ticks() const noexcept { return ticks_; }
     [[nodiscard]] constexpr std::uint64_t time_regressions() const noexcept { return time_regressions_; }
@@ -246,8 +246,7 @@ private:
 
     template <class B>
     static instance_info info_of(const behavior_instance<B>& i, std::size_t depth) noexcept {
-        return {i.name(), B::name, i.implementation_name(), i.status(), i.failed(), depth, i.id(),
-                {i.reasons().begin(), i.reasons().size()}};
+        return {i.name(), B::name, i.implementation_name(), i.status(), i.failed(), depth, i.id(), i.reasons()};
     }
 
     /// Gives every m.wasever query of the graph its latch.

@@ -64,8 +64,9 @@ public:
                   "borg: a behavior's timeout must be a positive number of seconds, or borg::no_timeout");
     static constexpr std::size_t exception_count =
         decltype(boost::hana::length(Behavior::exceptions))::value;
-    /// The timeout, each exception, and up to four set_failed reasons.
-    using reasons_type = failure_list<exception_count + 5>;
+    static_assert(exception_count < detail::max_failure_table, "borg: a behavior has at most 239 exceptions");
+    /// The timeout (if B has one), each exception, and four set_failed reasons.
+    using reasons_type = failure_list<(Behavior::timeout != no_timeout ? 1 : 0) + exception_count + detail::failure_text_slots>;
 
     constexpr behavior_instance() noexcept : instance_core(detail::behavior_facts_v<Behavior>) {}
     behavior_instance(const behavior_instance&) = delete;
@@ -74,7 +75,8 @@ public:
     // ------------------------------------------------------------ what anyone may ask
     // (and what instance_core answers: state, failed, name, id, started_at, ...)
 
-    [[nodiscard]] constexpr const reasons_type& reasons() const noexcept { return reasons_; }
+    /// Why the failed flag is set: each reason once, in the order it happened.
+    [[nodiscard]] constexpr failure_view reasons() const noexcept { return reasons_.view(failure_table.data()); }
     [[nodiscard]] constexpr const params_type& params() const noexcept { return params_; }
     [[nodiscard]] static constexpr const std::array<std::string_view, implementation_count>&
     implementation_names() noexcept {
@@ -119,7 +121,7 @@ public:
     /// Sets the failed flag with a reason.
     template <class RT>
     BORG_COLD void set_failed(RT& rt, failure_reason::kind_t kind, std::string_view text) {
-        fail(rt, reasons_.sink(), kind, text);
+        fail(rt, sink(), kind, text);
     }
 
     /// One tick of this instance, which must be running (status() ==
@@ -156,10 +158,38 @@ public:
 private:
     using storage_type = typename detail::storage_for<detail::implementation_state, implementations>::type;
 
-    /// B's steps for the shared rare paths, and where B's selector is.
+    /// The texts of B's reasons other than set_failed's: "timeout", then
+    /// each exception's (a failure record's code indexes it).
+    template <std::size_t... K>
+    static constexpr std::array<std::string_view, 1 + exception_count> failure_table_of(std::index_sequence<K...>) noexcept {
+        return {std::string_view{"timeout"}, std::string_view{detail::exception_v<Behavior, K>.text}...};
+    }
+    static constexpr std::array<std::string_view, 1 + exception_count> failure_table =
+        failure_table_of(std::make_index_sequence<exception_count>{});
+    /// The code of exception K: that of the first exception with its text
+    /// (two with one text are one reason, as their texts are).
+    template <std::size_t K>
+    static constexpr std::uint8_t exception_code = [] {
+        std::size_t k = 1;
+        while (failure_table[k] != failure_table[1 + K]) ++k;
+        return static_cast<std::uint8_t>(k);
+    }();
+
+    [[nodiscard]] constexpr failure_sink sink() noexcept {
+        return reasons_.sink(failure_table.data(), failure_table.size());
+    }
+    /// Sets the failed flag with the reason of B's table at `code`.
     template <class RT>
-    static detail::behavior_access<RT> access(RT& rt) noexcept {
-        return {&steps<RT>, &rt.template selector<Behavior>()};
+    BORG_COLD void fail_with(RT& rt, std::uint8_t code) {
+        fail(rt, sink(), code);
+    }
+
+    /// B's steps for the shared rare paths, where B's selector is, and this
+    /// instance's retry_state (if B retries).
+    template <class RT>
+    detail::behavior_access<RT> access(RT& rt) noexcept {
+        if constexpr (may_retry) return {&steps<RT>, &rt.template selector<Behavior>(), &retry_};
+        else return {&steps<RT>, &rt.template selector<Behavior>(), nullptr};
     }
 
     template <class RT>
@@ -223,13 +253,13 @@ private:
         }
         // 2. timeout
         if constexpr (Behavior::timeout != no_timeout) {
-            if (times_out(rt.now())) set_failed(rt, failure_reason::timeout, "timeout");
+            if (times_out(rt.now())) fail_with(rt, 0);
         }
         // 3. exceptions: each that holds sets the failed flag with its text
         bool exception = false;
         ((detail::exception_v<Behavior, E>.holds(
               static_cast<detail::condition_env_t<env_type, decltype(detail::exception_v<Behavior, E>)>>(env))
-              ? (exception = true, set_failed(rt, failure_reason::exception, detail::exception_v<Behavior, E>.text))
+              ? (exception = true, fail_with(rt, exception_code<E>))
               : void()),
          ...);
         if (exception && stop_on_exception_) {
@@ -249,7 +279,7 @@ private:
                    // started through the shared rare path with the child's steps;
                    // ticked if it runs (a selector may refuse to choose)
                    (static_cast<detail::child_slot_t<I, C>&>(st.children)
-                        .instance.start_run(rt, detail::child_instance_t<I, C>::access(rt)),
+                        .instance.start_run(rt, static_cast<detail::child_slot_t<I, C>&>(st.children).instance.access(rt)),
                     static_cast<detail::child_slot_t<I, C>&>(st.children).instance.status() == status::running))
               ? static_cast<detail::child_slot_t<I, C>&>(st.children).instance.tick(rt)
               : void()),
@@ -288,7 +318,8 @@ private:
     static void stop_children_of([[maybe_unused]] RT& rt, [[maybe_unused]] detail::implementation_state<I>& st,
                                  [[maybe_unused]] std::string_view why, std::index_sequence<K...>) {
         // through the shared rare path, with each child's steps
-        (static_cast<detail::child_slot_t<I, K>&>(st.children).instance.stop_run(rt, detail::child_instance_t<I, K>::access(rt), why),
+        (static_cast<detail::child_slot_t<I, K>&>(st.children)
+             .instance.stop_run(rt, static_cast<detail::child_slot_t<I, K>&>(st.children).instance.access(rt), why),
          ...);
     }
 
@@ -362,9 +393,16 @@ private:
         &detail::erased_selector<selector_type<RT>>::record,
     };
 
+    /// What a behavior that does not retry keeps of its tries: nothing.
+    struct no_retry_state {};
+
+    // The tick's state first (the core, the parameters, the running
+    // implementation with its children's instances), the reasons last: a
+    // tick reads them only when a reason is added.
     params_type params_{};
-    reasons_type reasons_{};
     storage_type state_;  // the running implementation's state (see borg/detail/implementation_storage.hpp)
+    [[no_unique_address]] std::conditional_t<may_retry, detail::retry_state, no_retry_state> retry_{};
+    reasons_type reasons_{};
 };
 
 }  // namespace borg

@@ -12,6 +12,7 @@ borg_add_doctest(test_runtime
     test_example_a2.cpp
     test_building_blocks.cpp
     test_spelling.cpp
+    test_failure_list.cpp
   LABELS runtime)
 borg_generate(TARGET test_runtime CONFIG behaviors.config NAMESPACE rt)
 target_include_directories(test_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

@@ -327,8 +327,8 @@ TEST_CASE("exec.find(path) and for_each_instance") {
     CHECK(leaf->status == borg::status::running);
     CHECK_FALSE(leaf->failed);
     CHECK(leaf->reasons.empty());
-    static_assert(std::is_same_v<decltype(borg::instance_info::reasons), std::span<const borg::failure_reason>>);
-    static_assert(std::is_same_v<decltype(borg::failed_child::reasons), std::span<const borg::failure_reason>>);
+    static_assert(std::is_same_v<decltype(borg::instance_info::reasons), borg::failure_view>);
+    static_assert(std::is_same_v<decltype(borg::failed_child::reasons), borg::failure_view>);
     static_assert(std::is_same_v<decltype(borg::instance_info::status), borg::status>);
     CHECK(exec.find("deep_parent")->depth == 0);
     CHECK(exec.find("deep_parent/other")->behavior == "deep_other");

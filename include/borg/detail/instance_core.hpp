@@ -84,11 +84,21 @@ struct behavior_steps {
     void (*record)(void* selector, std::size_t implementation, const select::outcome&) noexcept;
 };
 
-/// B's steps and B's selector: what the shared rare paths are given.
+/// The implementations tried in the current start (bit i: implementation
+/// i), kept only by the instances of behaviors that may retry (retry_next
+/// with more than one implementation): for the others the first attempt
+/// is the only one, and it excludes nothing.
+struct retry_state {
+    std::uint64_t tried = 0;
+};
+
+/// B's steps and B's selector: what the shared rare paths are given, and
+/// the instance's retry_state (null when B does not retry).
 template <class RT>
 struct behavior_access {
     const behavior_steps<RT>* steps;
     void* selector;
+    retry_state* retry = nullptr;
 };
 
 /// A selector of type S as the shared rare paths call it (behavior_steps'
@@ -142,14 +152,14 @@ protected:
 
     /// A new start: no implementation tried yet, `retries` retries allowed
     /// (at most 64 can happen: each tries an implementation not tried yet).
-    constexpr void begin_start(unsigned retries) noexcept {
-        tried_ = 0;
+    constexpr void begin_start(unsigned retries, retry_state* r) noexcept {
+        if (r != nullptr) r->tried = 0;
         retries_left_ = static_cast<std::uint8_t>(retries < 64 ? retries : 64);
     }
     /// Implementation `choice` runs from `now`; the flags of the last run are gone.
-    constexpr void begin_attempt(std::size_t choice, seconds now, seconds timeout) noexcept {
+    constexpr void begin_attempt(std::size_t choice, seconds now, seconds timeout, retry_state* r) noexcept {
         implementation_ = static_cast<std::uint8_t>(choice);
-        tried_ |= std::uint64_t{1} << choice;
+        if (r != nullptr) r->tried |= std::uint64_t{1} << choice;
         status_ = status::running;
         failed_ = false;
         start_clock(now, timeout);
@@ -175,9 +185,9 @@ protected:
         return true;
     }
     /// True when every one of `count` implementations was tried in this start.
-    [[nodiscard]] constexpr bool tried_all(std::size_t count) const noexcept {
+    [[nodiscard]] static constexpr bool tried_all(const retry_state& r, std::size_t count) noexcept {
         const std::uint64_t all = count >= 64 ? ~std::uint64_t{0} : (std::uint64_t{1} << count) - 1;
-        return (tried_ & all) == all;
+        return (r.tried & all) == all;
     }
 
     template <class RT>
@@ -196,20 +206,20 @@ protected:
     /// Chooses an implementation with B's selector and runs it.
     template <class RT>
     BORG_COLD void start_run(RT& rt, behavior_access<RT> b) {
-        begin_start(b.steps->retry_next);
+        begin_start(b.steps->retry_next, b.retry);
         start_attempt(rt, b, {});
     }
 
     /// One attempt: an implementation not tried yet in this start.
     template <class RT>
     BORG_COLD void start_attempt(RT& rt, behavior_access<RT> b, std::string_view why) {
-        const std::size_t choice = b.steps->choose(b.selector, tried_);
+        const std::size_t choice = b.steps->choose(b.selector, b.retry != nullptr ? b.retry->tried : 0);
         if (choice >= b.steps->implementation_count) {
             report(rt, trace_event::selection_refused, "the selector chose no implementation");
             return;
         }
         // no state is alive here: every run frees its state as it ends (end_run)
-        begin_attempt(choice, rt.now(), b.steps->timeout);
+        begin_attempt(choice, rt.now(), b.steps->timeout, b.retry);
         b.steps->emplace(*this, rt);
         alive_ = true;
         report(rt, trace_event::start, why);
@@ -257,7 +267,7 @@ protected:
     /// in this start replaces the failed one. True if one did.
     template <class RT>
     BORG_COLD bool retry_run(RT& rt, behavior_access<RT> b) {
-        if (retries_left_ == 0 || tried_all(b.steps->implementation_count)) return false;
+        if (b.retry == nullptr || retries_left_ == 0 || tried_all(*b.retry, b.steps->implementation_count)) return false;
         --retries_left_;
         end_run(rt, b, run_end::retried, "failed; trying the next implementation");
         start_attempt(rt, b, "retry after a failure");
@@ -268,25 +278,35 @@ protected:
     template <class RT>
     BORG_COLD void fail(RT& rt, failure_sink reasons, failure_reason::kind_t kind, std::string_view text) {
         failed_ = true;
-        if (reasons.add({kind, text, rt.now()}))
+        if (reasons.add(failure_reason{kind, text, rt.now()}))
             report(rt, kind == failure_reason::exception ? trace_event::exception : trace_event::failure, text);
+    }
+    /// Sets the failed flag with the reason of the behavior's table at
+    /// `code` (0: the timeout; 1 + k: the k-th exception).
+    template <class RT>
+    BORG_COLD void fail(RT& rt, failure_sink reasons, std::uint8_t code) {
+        failed_ = true;
+        if (reasons.add(code, rt.now()))
+            report(rt, code == 0 ? trace_event::failure : trace_event::exception, reasons.table[code]);
     }
 
     static constexpr std::uint8_t no_implementation = 0xFF;
 
-    // What every tick reads first, in the first 16 bytes: a tick then
-    // mostly touches one cache line of each instance.
+    // What every tick reads first, in the first 24 bytes: a tick then
+    // mostly touches one cache line of each instance. Smallest types, no
+    // padding but to align the time stamps (40 bytes on a 32-bit target,
+    // 56 on a 64-bit one); what only a retrying behavior needs is its
+    // instance's retry_state.
     borg::status status_ = status::idle;
     bool failed_ = false;
     bool stop_on_exception_ = false;
     std::uint8_t implementation_ = no_implementation;
     std::uint8_t retries_left_ = 0;
     bool alive_ = false;  // the state of implementation_ is built (see borg/detail/implementation_storage.hpp)
-    seconds deadline_ = std::numeric_limits<double>::quiet_NaN();  // NaN: no timeout to come
     std::uint32_t id_ = 0;
-    std::uint64_t tried_ = 0;  // implementations tried in this start (bit i)
-    seconds started_at_ = 0;
     const behavior_facts* facts_;
+    seconds deadline_ = std::numeric_limits<double>::quiet_NaN();  // NaN: no timeout to come
+    seconds started_at_ = 0;
     std::string_view name_;
 };
 
