@@ -11,12 +11,13 @@
 //       if (!time_to_tick) continue;
 //       meter.time(firmware::part::perceive, [&] { perceive(memory, t); });
 //       meter.time(firmware::part::tick, [&] { exec.tick(t); });  // the printer's on_event: part::trace
-//       meter.end_cycle(t);                                 // one control cycle
 //   }
 //   meter.report(say);                                      // "measure: ..." lines
 //
-// A control cycle is everything from the end of one tick to the end of the
-// next. Its parts, each kept as count, mean and maximum per cycle:
+// A control cycle is the robot's: from the update that decoded a SIP to the
+// update that decodes the next one, with the tick (or ticks, or none, as
+// the loop paces them) and the updates between. Its parts, each kept as
+// count, mean and maximum per cycle:
 // - protocol: the body's update that decoded a SIP and the update right
 //   after it, which sends the cycle's commands (body_controller sends them
 //   in the update after the SIP's);
@@ -98,7 +99,6 @@ public:
     void time_update(F&& f) {
         f();
     }
-    void end_cycle(double) {}
     template <class Say>
     void report(Say&&) const {}
 };
@@ -130,23 +130,30 @@ public:
             tick_mark_ = 0;
         }
     }
-    /// f() is the body's update and returns the SIPs it decoded.
+    /// f() is the body's update and returns the SIPs it decoded. An update
+    /// that decoded a SIP begins a control cycle (and ends the one before).
     template <class F>
     void time_update(F&& f) {
         const std::uintptr_t mark = board::paint_stack_below(stack_window);
+        const std::uint64_t busy_before = busy_now();
         const std::uint64_t before = board::cycles();
         const std::size_t sips = f();
         const std::uint64_t spent = since(before);
         const std::size_t depth = board::stack_depth_since(mark, stack_window);
         if (depth > stack_update_) stack_update_ = depth;
         const double at = board::now();
+        if (sips != 0) {
+            if (cycle_open_) close_cycle(cycle_start_, busy_before);
+            cycle_open_ = true;
+            cycle_start_ = at;
+        }
         const bool protocol = sips != 0 || after_sip_;
         current_[index(protocol ? part::protocol : part::polls)] += spent;
         (sips != 0 ? sip_update_ : other_update_).add(spent, at);
         after_sip_ = sips != 0;
     }
-    /// Closes the control cycle whose tick just ended (t: the tick's time, board seconds).
-    void end_cycle(double t) {
+    /// Closes the control cycle that began at the SIP of time t (board seconds); busy: the busy count at its end.
+    void close_cycle(double t, std::uint64_t busy_end) {
         current_[index(part::graph)] =
             current_[index(part::tick)] - current_[index(part::trace)] - current_[index(part::user)];
         current_[index(part::control)] =
@@ -155,7 +162,7 @@ public:
             per_cycle_[i].add(current_[i], t);
             current_[i] = 0;
         }
-        const std::uint64_t b = busy_now();
+        const std::uint64_t b = busy_end;
         if (b < last_busy_) ++backwards_;
         busy_.add(b >= last_busy_ ? b - last_busy_ : 0, t);
         last_busy_ = b;
@@ -205,6 +212,8 @@ private:
     std::uint64_t last_busy_ = 0;
     std::uint32_t backwards_ = 0;  // board::cycles() or the busy count went back (the board's clock is wrong)
     bool after_sip_ = false;
+    bool cycle_open_ = false;  // a SIP came: its cycle runs until the next SIP's update
+    double cycle_start_ = 0;
 };
 
 }  // namespace firmware

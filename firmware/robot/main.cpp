@@ -474,15 +474,15 @@ void print_stats(double task_seconds) {
     meter.report(say);
 }
 
-/// When the behaviors are ticked: after each SIP (hz 0: at most every 0.05 s, and every 0.15 s if
-/// none came), or every 1/hz s by the board clock. The body is updated in between either way.
+/// When the behaviors are ticked: after each SIP (hz 0; and 0.15 s after the last tick if none
+/// came), or every 1/hz s by the board clock. The body is updated in between either way.
 struct tick_pacing {
     int hz = 0;
     double last = -1e300;  // the last tick
     double next = -1e300;  // hz > 0: the next one
     bool due(double t, std::size_t sips) {
         if (hz == 0) {
-            if (!((sips != 0 && t - last >= 0.05) || t - last >= 0.15)) return false;
+            if (sips == 0 && t - last < 0.15) return false;  // after each SIP, or 0.15 s after the last tick
         } else {
             if (t < next) return false;
             const double period = 1.0 / hz;
@@ -610,7 +610,6 @@ int main() {
         if (pacing.due(t, sips)) {
             meter.time(firmware::part::perceive, [&] { perceive(exec.memory(), t); });
             meter.time(firmware::part::tick, [&] { exec.tick(t); });
-            meter.end_cycle(t);
             if (exec.failed()) {
                 exec.stop();
                 break;
