@@ -7,6 +7,7 @@ its image read with arm-none-eabi-nm and -size. Prints the table of benchmarks/R
   firmware_measure.py --sim pioneer-sim --world apartment.world --qemu qemu-system-arm
                       --elf robot.elf --nm arm-none-eabi-nm --size arm-none-eabi-size
                       [--check] [--targets] [--timeout 300] [--sim-arg=--noise --sim-arg=0.01]
+                      [--append '--tick-hz 20']
 
 The firmware prints its counts of the core clock at exit ("measure: ..." lines, firmware/measure.hpp);
 under icount a count of the 25 MHz clock is 1e9 / 25e6 / 2^shift = 40 instructions, the resolution of
@@ -62,7 +63,8 @@ def run(a):
             fail("pioneer-sim did not say 'listening on 127.0.0.1:PORT' within 10 s", sim.text())
         qemu = proc_lines("qemu", ["timeout", str(int(a.timeout)), a.qemu, "-M", "mps2-an386", "-nographic", "-monitor",
                            "none", "-icount", f"shift={SHIFT},sleep=on", "-semihosting-config",
-                           "enable=on,target=native", "-serial", f"tcp:127.0.0.1:{m.group(1)}", "-kernel", a.elf])
+                           "enable=on,target=native", "-serial", f"tcp:127.0.0.1:{m.group(1)}", "-kernel", a.elf] +
+                           (["-append", a.append] if a.append else []))
         try:
             rc = qemu.p.wait(timeout=a.timeout + 10)
         except subprocess.TimeoutExpired:
@@ -226,6 +228,7 @@ def main():
                     help="exit 1 unless the task was done with no heap, the stack within its capacity, every figure measured")
     ap.add_argument("--targets", action="store_true", help="--check, and exit 1 unless every target is met")
     ap.add_argument("--sim-arg", action="append", default=[], help="an argument for pioneer-sim (repeatable)")
+    ap.add_argument("--append", default="", help="the firmware's command line (QEMU -append), e.g. '--tick-hz 20'")
     a = ap.parse_args()
     for f in (a.sim, a.world, a.elf):
         if not os.path.exists(f):
