@@ -85,8 +85,9 @@ class pioneer_unit {
 public:
     using connection_type = pioneer_connection<Transport, Clock>;
 
-    pioneer_unit() noexcept = default;
-    explicit pioneer_unit(connection_type& c, const command_options& o = {}) noexcept : conn_(&c), commands_(o) {}
+    constexpr pioneer_unit() noexcept = default;
+    constexpr explicit pioneer_unit(connection_type& c, const command_options& o = {}) noexcept
+        : conn_(&c), commands_(o) {}
 
     // ------------------------------------------------------------ requests (merged per cycle)
 
@@ -193,7 +194,7 @@ public:
             commands_.new_session();
             confirm_.forget();
             if (conn_->options().enable_motors) confirm_.motors(true, now);
-            if (const auto c = conn_->config(); c && c->sip_cycle >= 10) commands_.set_cycle(c->sip_cycle / 1000.0);
+            if (const unsigned ms = conn_->sip_cycle_ms(); ms >= 10) commands_.set_cycle(ms / 1000.0);
         }
         last_status_ = st;
         // One command cycle per SIP, in the update after the one that
@@ -242,24 +243,24 @@ public:
 
     template <class... C>
         requires(sizeof...(C) + 1 == N)
-    explicit body_controller(connection_type& first, C&... rest) noexcept
+    constexpr explicit body_controller(connection_type& first, C&... rest) noexcept
         : units_{pioneer_type{first}, pioneer_type{rest}...} {}
 
     template <class... C>
         requires(sizeof...(C) + 1 == N)
-    body_controller(const command_options& o, connection_type& first, C&... rest) noexcept
+    constexpr body_controller(const command_options& o, connection_type& first, C&... rest) noexcept
         : units_{pioneer_type{first, o}, pioneer_type{rest, o}...} {}
 
     /// The same, with the key prefix of each Pioneer's state:
     /// body_controller body{robot_keys<"left.", "right.">{}, left_conn, right_conn}.
     template <class... C>
         requires(is_robot_keys_v<Keys> && sizeof...(C) + 1 == N)
-    body_controller(Keys, connection_type& first, C&... rest) noexcept
+    constexpr body_controller(Keys, connection_type& first, C&... rest) noexcept
         : units_{pioneer_type{first}, pioneer_type{rest}...} {}
 
     template <class... C>
         requires(is_robot_keys_v<Keys> && sizeof...(C) + 1 == N)
-    body_controller(Keys, const command_options& o, connection_type& first, C&... rest) noexcept
+    constexpr body_controller(Keys, const command_options& o, connection_type& first, C&... rest) noexcept
         : units_{pioneer_type{first, o}, pioneer_type{rest, o}...} {}
 
     /// The time of the first Pioneer's connection: tick the executive on it

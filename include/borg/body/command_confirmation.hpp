@@ -40,8 +40,8 @@ public:
         int max_retries = 5;
     };
 
-    command_confirmation() noexcept = default;
-    explicit command_confirmation(const options& o) noexcept : opt_(o) {}
+    constexpr command_confirmation() noexcept = default;
+    constexpr explicit command_confirmation(const options& o) noexcept : opt_(o) {}
 
     /// ENABLE `on` was asked for at `now`.
     void motors(bool on, seconds now) noexcept { motors_ = {true, on, now, 0}; }

@@ -72,14 +72,17 @@
 
 #include <array>
 #include <chrono>
+#include <cstdarg>
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string_view>
 #include <thread>
 #include <utility>
 
+#include "borg/attributes.hpp"
 #include "borg/body/arcos/commands.hpp"
 #include "borg/body/arcos/config_packet.hpp"
 #include "borg/body/arcos/decoder.hpp"
@@ -243,7 +246,8 @@ private:
         closed_by_us_ = false;
         status_ = link_status::connecting;
         error_.clear();
-        message_.format("connecting to %s", describe_.c_str());
+        message_.assign("connecting to ");
+        message_.append(describe_);
         tries_ = 0;
         restarts_ = 0;
         connect_deadline_ = now + opt_.connect_timeout;
@@ -253,9 +257,10 @@ private:
         stale_echoes_ = 0;
         session_bad_configs_ = 0;
         bad_sips_at_last_sip_ = stats_.bad_sips;
-        state_ = {};
+        std::construct_at(&state_);  // afresh in place: no 752-byte temporary on the stack (state_ = {} made one)
         odometry_.reset();
         config_.reset();
+        sip_cycle_ = 0;
         params_ = nullptr;
         if (!transport_.is_open()) {
             fail("the link is closed (%s)", str(transport_.last_error()));
@@ -319,13 +324,14 @@ private:
         now_ = now;
         flush();
         std::array<std::uint8_t, read_chunk_size_v<Transport>> buf;  // written by read() before it is read
+        const auto on = [this](arcos::packet_view p) { on_packet(p); };  // one type: the decoder's drain once
         for (int i = 0; i != 64 && transport_.is_open(); ++i) {
             const std::size_t n = transport_.read(buf.data(), buf.size());
             if (n == 0) break;
             stats_.bytes_received += n;
-            decoder_.feed(arcos::byte_span{buf.data(), n}, now, [this](arcos::packet_view p) { on_packet(p); });
+            decoder_.feed(arcos::byte_span{buf.data(), n}, now, on);
         }
-        decoder_.poll(now, [this](arcos::packet_view p) { on_packet(p); });
+        decoder_.poll(now, on);
         if (!transport_.is_open()) on_transport_closed();
         timers(now);
         if (opt_.reconnect.enabled) reconnect_timers(now);
@@ -359,10 +365,10 @@ public:
     }
 
     /// Tells the motors to stop: STOP, VEL 0, RVEL 0 (what a lost link gets).
-    void stop_motors() noexcept {
-        send(arcos::cmd::stop());
-        send(arcos::cmd::vel(0));
-        send(arcos::cmd::rvel(0));
+    BORG_COLD void stop_motors() noexcept {
+        send_command(arcos::command::stop);
+        send_command(arcos::command::vel, 0);
+        send_command(arcos::command::rvel, 0);
     }
 
     /// Ends the session: ENABLE 0 and CLOSE (as ARIA sends them), then
@@ -371,14 +377,15 @@ public:
         if (transport_.is_open()) {
             if (status_ == link_status::connected || status_ == link_status::sip_lost ||
                 (status_ == link_status::connecting && phase_ == handshake_phase::config)) {
-                send(arcos::cmd::enable(false));
-                send(arcos::command_packet(arcos::command::close, 1));
+                send_command(arcos::command::enable, 0);
+                send_command(arcos::command::close, 1);
             }
             flush();
             transport_.close();
         }
         if (status_ != link_status::failed) {
-            message_.format("disconnected from %s", describe_.c_str());
+            message_.assign("disconnected from ");
+            message_.append(describe_);
             status_ = link_status::closed;
         }
         closed_by_us_ = true;
@@ -417,6 +424,10 @@ public:
         if (!config_) return std::nullopt;
         return arcos::parse_config(config_->view());
     }
+    /// The SIP cycle (ms) of the last CONFIG packet that could be read, kept
+    /// when it was read (config()->sip_cycle without parsing it again); 0
+    /// before one came in this session.
+    [[nodiscard]] unsigned sip_cycle_ms() const noexcept { return sip_cycle_; }
     [[nodiscard]] const connection_stats& stats() const noexcept { return stats_; }
     [[nodiscard]] const arcos::decoder_stats& decoder_stats() const noexcept { return decoder_.stats(); }
     [[nodiscard]] Transport& transport() noexcept { return transport_; }
@@ -496,23 +507,33 @@ private:
         if (!transport_.is_open()) out_head_ = out_size_ = 0;
     }
 
-    template <class... A>
-    void fail(const char* fmt, A... args) noexcept {
-        text<254> why;
-        if constexpr (sizeof...(A) == 0) {
-            why.assign(fmt);
-        } else {
-            why.format(fmt, args...);
-        }
-        error_.format("cannot connect to %s: %s", describe_.c_str(), why.c_str());
+    /// The handshake failed: error() and message() are "cannot connect to
+    /// <describe()>: " and the printf-style why, formatted in place.
+    BORG_COLD __attribute__((format(printf, 2, 3))) void fail(const char* fmt, ...) noexcept {
+        error_.assign("cannot connect to ");
+        error_.append(describe_);
+        error_.append(": ");
+        va_list args;
+        va_start(args, fmt);
+        error_.append_vformat(fmt, args);
+        va_end(args);
+        failed();
+    }
+    /// The handshake failed with error_ as it is.
+    void failed() noexcept {
         message_ = error_;
         status_ = link_status::failed;
         phase_ = handshake_phase::none;
     }
 
+    /// A command without (or with an integer) argument: its packet is built
+    /// here, out of line, so that no caller's frame holds one.
+    BORG_COLD void send_command(arcos::command c) noexcept { send(arcos::command_packet(c)); }
+    BORG_COLD void send_command(arcos::command c, std::int64_t arg) noexcept { send(arcos::command_packet(c, arg)); }
+
     void send_sync(int k, seconds now) noexcept {
         phase_ = k == 0 ? handshake_phase::sync0 : (k == 1 ? handshake_phase::sync1 : handshake_phase::sync2);
-        send(k == 0 ? arcos::cmd::sync0() : (k == 1 ? arcos::cmd::sync1() : arcos::cmd::sync2()));
+        send_command(static_cast<arcos::command>(k));  // SYNC0, SYNC1, SYNC2 are commands 0, 1, 2
         phase_deadline_ = now + opt_.sync_timeout;
     }
 
@@ -520,52 +541,49 @@ private:
         return phase_ == handshake_phase::sync0 ? 0 : (phase_ == handshake_phase::sync1 ? 1 : 2);
     }
 
-    /// Robot-supplied text into t, escaped (arcos::escape_text).
+    /// Robot-supplied text into t, escaped (arcos::escape_text), in place.
     template <std::size_t C>
-    static void escape_into(text<C>& t, std::string_view s) noexcept {
-        std::array<char, C> buf{};
-        t.assign(std::string_view{buf.data(), arcos::escape_text(s, buf.data(), C)});
+    static void escape_into(text<C>& t, std::string_view s, bool lower_case = false) noexcept {
+        t.clear();
+        t.append_with([&](char* out, std::size_t room) { return arcos::escape_text(s, out, room, lower_case); });
     }
 
-    /// What arrived in this handshake, for "no answer": "" if nothing did,
-    /// else the bytes and what the decoder made of them.
-    [[nodiscard]] text<200> handshake_noise() const noexcept {
+    /// What arrived in this handshake, for "no answer", after `out`:
+    /// nothing if nothing did, else the bytes and what the decoder made of them.
+    void append_handshake_noise(error_text& out) const noexcept {
         using ull = unsigned long long;
         const arcos::decoder_stats& d = decoder_.stats();
         const arcos::decoder_stats& b = handshake_decoder_;
         const ull bytes = stats_.bytes_received - handshake_bytes_;
-        text<200> out;
-        if (bytes == 0) return out;
+        if (bytes == 0) return;
         const ull packets = d.packets - b.packets;
         if (packets != 0) {
             if (stale_echoes_ != 0) {
-                out.format(" (%llu bytes arrived in %llu packets; %u repeated an earlier echo instead of answering)",
-                           bytes, packets, stale_echoes_);
+                out.append_format(" (%llu bytes arrived in %llu packets; %u repeated an earlier echo instead of answering)",
+                                  bytes, packets, stale_echoes_);
             } else {
-                out.format(" (%llu bytes arrived in %llu packet%s, none an answer to SYNC%d)", bytes, packets,
-                           packets == 1 ? "" : "s", sync_step());
+                out.append_format(" (%llu bytes arrived in %llu packet%s, none an answer to SYNC%d)", bytes, packets,
+                                  packets == 1 ? "" : "s", sync_step());
             }
-            return out;
+            return;
         }
-        text<160> what;
-        const auto part = [&what](ull n, const char* one, const char* many) {
+        out.append_format(" (%llu bytes arrived, none a valid packet", bytes);
+        const char* sep = ": ";
+        const auto part = [&out, &sep](ull n, const char* one, const char* many) {
             if (n == 0) return;
-            text<48> p;
-            p.format("%s%llu %s", what.empty() ? "" : ", ", n, n == 1 ? one : many);
-            what.append(p);
+            out.append_format("%s%llu %s", sep, n, n == 1 ? one : many);
+            sep = ", ";
         };
         part(d.unknown_type - b.unknown_type, "packet of an unknown type", "packets of unknown types");
         part(d.bad_checksum - b.bad_checksum, "bad checksum", "bad checksums");
         part(d.bad_length - b.bad_length, "bad length", "bad lengths");
         part(d.truncated - b.truncated, "packet cut short", "packets cut short");
         part(d.skipped_bytes - b.skipped_bytes, "junk byte", "junk bytes");
-        out.format(" (%llu bytes arrived, none a valid packet%s%s; wrong baud rate or not an ARCOS robot?)", bytes,
-                   what.empty() ? "" : ": ", what.c_str());
-        return out;
+        out.append("; wrong baud rate or not an ARCOS robot?)");
     }
 
     /// A restart (wrong reply or left-open robot); false if there were too many.
-    bool count_restart(std::uint8_t got) noexcept {
+    BORG_COLD bool count_restart(std::uint8_t got) noexcept {
         ++stats_.restarts;
         if (++restarts_ > opt_.max_restarts) {
             fail("the handshake kept starting over (%d times; last reply: packet type 0x%02X while waiting for the "
@@ -590,7 +608,7 @@ private:
         }
     }
 
-    void on_handshake_packet(arcos::packet_view p) noexcept {
+    BORG_COLD void on_handshake_packet(arcos::packet_view p) noexcept {
         const int k = sync_step();
         const std::uint8_t type = p.type();
         if (type == k) {
@@ -605,7 +623,7 @@ private:
             // The robot is still open from an earlier client.
             if (!count_restart(type)) return;
             ++stats_.left_open_closes;
-            send(arcos::command_packet(arcos::command::close, 1));
+            send_command(arcos::command::close, 1);
             phase_ = handshake_phase::closing;
             phase_deadline_ = now_ + opt_.close_drain;
             message_.format("%s was left open by an earlier client: CLOSE sent, starting over", describe_.c_str());
@@ -619,38 +637,29 @@ private:
         send_sync(0, now_);
     }
 
-    void on_sync2_reply(arcos::packet_view p) noexcept {
+    BORG_COLD void on_sync2_reply(arcos::packet_view p) noexcept {
         arcos::robot_identity who;
         const arcos::sync2_fault fault = arcos::read_sync2_reply(p, who);
         escape_into(name_, who.name);
         escape_into(class_, who.robot_class);
-        if (fault != arcos::sync2_fault::none) {
-            text<200> why;
-            switch (fault) {
-                case arcos::sync2_fault::no_data:
-                    why.assign("it has no data: the robot's name, class and subclass are missing");
-                    break;
-                case arcos::sync2_fault::no_class:
-                    why.format("it ends after the robot's name '%s': its class and subclass are missing",
-                               name_.c_str());
-                    break;
-                case arcos::sync2_fault::no_subclass:
-                    why.format("it ends after the robot's name '%s' and class '%s': its subclass is missing",
-                               name_.c_str(), class_.c_str());
-                    break;
-                default: why.format("packet type 0x%02X", static_cast<unsigned>(p.type())); break;
-            }
-            fail("the reply to SYNC2 could not be read (%s)", why.c_str());
-            return;
+        switch (fault) {
+            case arcos::sync2_fault::none: break;
+            case arcos::sync2_fault::no_data:
+                return fail("the reply to SYNC2 could not be read (it has no data: the robot's name, class and "
+                            "subclass are missing)");
+            case arcos::sync2_fault::no_class:
+                return fail("the reply to SYNC2 could not be read (it ends after the robot's name '%s': its class "
+                            "and subclass are missing)",
+                            name_.c_str());
+            case arcos::sync2_fault::no_subclass:
+                return fail("the reply to SYNC2 could not be read (it ends after the robot's name '%s' and class "
+                            "'%s': its subclass is missing)",
+                            name_.c_str(), class_.c_str());
+            default:
+                return fail("the reply to SYNC2 could not be read (packet type 0x%02X)", static_cast<unsigned>(p.type()));
         }
-        // Lower-cased (as ARIA does) before escaping, so an escape's hex digits stay as written.
-        std::array<char, arcos::max_count> lower{};
-        std::size_t n = 0;
-        for (const char c : who.subclass) {
-            if (n == lower.size()) break;
-            lower[n++] = c >= 'A' && c <= 'Z' ? static_cast<char>(c - 'A' + 'a') : c;
-        }
-        escape_into(subclass_, std::string_view{lower.data(), n});
+        // Lower-cased (as ARIA does) as it is escaped; an escape's hex digits stay as written.
+        escape_into(subclass_, who.subclass, true);
         params_ = arcos::find_params(subclass_.view());
         if (!params_) params_ = opt_.fallback_params;
         if (!params_) {
@@ -666,11 +675,11 @@ private:
 
     /// OPEN 1 (with its argument, as ARIA sends it: a bare OPEN is the same
     /// bytes as SYNC1), then CONFIG.
-    void open_session() noexcept {
-        send(arcos::command_packet(arcos::command::open, 1));
+    BORG_COLD void open_session() noexcept {
+        send_command(arcos::command::open, 1);
         if (opt_.request_config) {
             phase_ = handshake_phase::config;
-            send(arcos::cmd::config());
+            send_command(arcos::command::config, 1);
             next_config_at_ = now_ + opt_.config_interval;
             phase_deadline_ = now_ + opt_.config_timeout;
         } else {
@@ -678,7 +687,7 @@ private:
         }
     }
 
-    void finish_connect() noexcept {
+    BORG_COLD void finish_connect() noexcept {
         phase_ = handshake_phase::done;
         status_ = link_status::connected;
         connected_at_ = now_;
@@ -694,11 +703,9 @@ private:
                             subclass_.c_str());
         }
         if (!config_ && session_bad_configs_ != 0) {
-            text<80> note;
-            note.format("; no readable CONFIG (%u could not be read)", session_bad_configs_);
-            message_.append(note);
+            message_.append_format("; no readable CONFIG (%u could not be read)", session_bad_configs_);
         }
-        if (opt_.enable_motors) send(arcos::cmd::enable(true));
+        if (opt_.enable_motors) send_command(arcos::command::enable, 1);
     }
 
     void on_session_packet(arcos::packet_view p) noexcept {
@@ -707,21 +714,32 @@ private:
             on_sip(p);
             return;
         }
-        if (type == arcos::config_packet_type) {
-            ++stats_.config_packets;
-            if (!arcos::parse_config(p)) {
-                ++stats_.bad_configs;
-                if (session_bad_configs_++ == 0 && phase_ == handshake_phase::done) {
-                    message_.format("a CONFIG packet from %s could not be read (%u data bytes: it ends before its "
-                                    "required fields do); %s",
-                                    describe_.c_str(), static_cast<unsigned>(p.data().size()),
-                                    config_ ? "the last good one is kept" : "no CONFIG is kept");
-                }
-                return;  // the last good one stays; in the handshake, CONFIG is asked for again
+        if (type == arcos::config_packet_type) on_config(p);
+    }
+
+    BORG_COLD void on_config(arcos::packet_view p) noexcept {
+        ++stats_.config_packets;
+        if (!read_config(p)) {
+            ++stats_.bad_configs;
+            if (session_bad_configs_++ == 0 && phase_ == handshake_phase::done) {
+                message_.format("a CONFIG packet from %s could not be read (%u data bytes: it ends before its "
+                                "required fields do); %s",
+                                describe_.c_str(), static_cast<unsigned>(p.data().size()),
+                                config_ ? "the last good one is kept" : "no CONFIG is kept");
             }
-            config_.emplace(p);
-            if (phase_ == handshake_phase::config) finish_connect();
+            return;  // the last good one stays; in the handshake, CONFIG is asked for again
         }
+        config_.emplace(p);
+        if (phase_ == handshake_phase::config) finish_connect();
+    }
+
+    /// Whether parse_config() reads p; if it does, its SIP cycle is kept.
+    /// Out of line: the fields read are on the stack only here.
+    BORG_COLD bool read_config(arcos::packet_view p) noexcept {
+        const auto cycle = arcos::config_sip_cycle(p);
+        if (!cycle) return false;
+        sip_cycle_ = *cycle;
+        return true;
     }
 
     void on_sip(arcos::packet_view p) noexcept {
@@ -742,7 +760,7 @@ private:
         ++new_sips_;
     }
 
-    void on_transport_closed() noexcept {
+    BORG_COLD void on_transport_closed() noexcept {
         if (status_ == link_status::connecting) {
             fail("the link was closed (%s)", str(transport_.last_error()));
         } else if (status_ == link_status::connected || status_ == link_status::sip_lost) {
@@ -754,64 +772,72 @@ private:
 
     void timers(seconds now) noexcept {
         if (status_ == link_status::connecting) {
-            if (now >= connect_deadline_) {
-                fail("the handshake did not finish within %.1f s", opt_.connect_timeout);
-                return;
-            }
-            switch (phase_) {
-                case handshake_phase::sync0:
-                case handshake_phase::sync1:
-                case handshake_phase::sync2:
-                    if (now >= phase_deadline_) {
-                        ++stats_.sync_tries;
-                        const int k = sync_step();
-                        if (++tries_ >= opt_.max_tries) {
-                            fail("no answer to SYNC%d after %d tries%s", k, tries_, handshake_noise().c_str());
-                            return;
-                        }
-                        send_sync(0, now);
-                    }
-                    return;
-                case handshake_phase::opening:
-                    if (now >= phase_deadline_) open_session();
-                    return;
-                case handshake_phase::closing:
-                    if (now >= phase_deadline_) {
-                        decoder_.reset();
-                        send_sync(0, now);
-                    }
-                    return;
-                case handshake_phase::config:
-                    if (now >= phase_deadline_) {
-                        finish_connect();
-                    } else if (now >= next_config_at_) {
-                        send(arcos::cmd::config());
-                        next_config_at_ = now + opt_.config_interval;
-                    }
-                    return;
-                default: return;
-            }
+            handshake_timers(now);
+            return;
         }
         if (status_ == link_status::connected) {
             const seconds since = state_.last_sip_at > connected_at_ ? state_.last_sip_at : connected_at_;
-            if (now - since > opt_.sip_timeout) {
-                status_ = link_status::sip_lost;
-                lost_since_ = now;
-                ++stats_.sip_losses;
-                const bool writable = transport_.is_open();
-                if (writable) {
-                    stop_motors();
-                    ++stats_.motor_stops;
+            if (now - since > opt_.sip_timeout) sips_lost(now, since);
+        }
+    }
+
+    BORG_COLD void handshake_timers(seconds now) noexcept {
+        if (now >= connect_deadline_) {
+            fail("the handshake did not finish within %.1f s", opt_.connect_timeout);
+            return;
+        }
+        switch (phase_) {
+            case handshake_phase::sync0:
+            case handshake_phase::sync1:
+            case handshake_phase::sync2:
+                if (now >= phase_deadline_) {
+                    ++stats_.sync_tries;
+                    const int k = sync_step();
+                    if (++tries_ >= opt_.max_tries) {
+                        fail("no answer to SYNC%d after %d tries", k, tries_);
+                        append_handshake_noise(error_);
+                        message_ = error_;
+                        return;
+                    }
+                    send_sync(0, now);
                 }
-                message_.format("no SIP from %s for %.1f s: %s", describe_.c_str(), now - since,
-                                writable ? "STOP, VEL 0 and RVEL 0 sent" : "the link takes no writes");
-                if (stats_.bad_sips != bad_sips_at_last_sip_) {
-                    text<80> note;
-                    note.format(" (%llu SIPs came too short to read)",
-                                static_cast<unsigned long long>(stats_.bad_sips - bad_sips_at_last_sip_));
-                    message_.append(note);
+                return;
+            case handshake_phase::opening:
+                if (now >= phase_deadline_) open_session();
+                return;
+            case handshake_phase::closing:
+                if (now >= phase_deadline_) {
+                    decoder_.reset();
+                    send_sync(0, now);
                 }
-            }
+                return;
+            case handshake_phase::config:
+                if (now >= phase_deadline_) {
+                    finish_connect();
+                } else if (now >= next_config_at_) {
+                    send_command(arcos::command::config, 1);
+                    next_config_at_ = now + opt_.config_interval;
+                }
+                return;
+            default: return;
+        }
+    }
+
+    /// No SIP since `since`: sip_lost, the motors told to stop.
+    BORG_COLD void sips_lost(seconds now, seconds since) noexcept {
+        status_ = link_status::sip_lost;
+        lost_since_ = now;
+        ++stats_.sip_losses;
+        const bool writable = transport_.is_open();
+        if (writable) {
+            stop_motors();
+            ++stats_.motor_stops;
+        }
+        message_.format("no SIP from %s for %.1f s: %s", describe_.c_str(), now - since,
+                        writable ? "STOP, VEL 0 and RVEL 0 sent" : "the link takes no writes");
+        if (stats_.bad_sips != bad_sips_at_last_sip_) {
+            message_.append_format(" (%llu SIPs came too short to read)",
+                                   static_cast<unsigned long long>(stats_.bad_sips - bad_sips_at_last_sip_));
         }
     }
 
@@ -821,13 +847,12 @@ private:
         switch (status_) {
             case link_status::closed:
             case link_status::failed:
-                if (!closed_by_us_) begin_reconnect(now, message_.c_str());
+                if (!closed_by_us_) begin_reconnect(now);  // why: the message as it is
                 return;
             case link_status::sip_lost:
                 if (now - lost_since_ >= opt_.reconnect.lost_timeout) {
-                    text<200> why;
-                    why.format("no SIP from %s for %.1f s", describe_.c_str(), now - state_.last_sip_at);
-                    begin_reconnect(now, why.c_str());
+                    message_.format("no SIP from %s for %.1f s", describe_.c_str(), now - state_.last_sip_at);
+                    begin_reconnect(now);
                 }
                 return;
             case link_status::reconnecting:
@@ -839,7 +864,8 @@ private:
 
     /// Waits before the next attempt: first_delay at the start of an
     /// episode, twice the last wait (up to max_delay) after a failed one.
-    void begin_reconnect(seconds now, const char* why) noexcept {
+    /// message() says why (the caller put it there) and, after it, when.
+    BORG_COLD void begin_reconnect(seconds now) noexcept {
         const auto& r = opt_.reconnect;
         if (!reconnect_episode_) {
             reconnect_episode_ = true;
@@ -848,9 +874,7 @@ private:
         } else {
             reconnect_delay_ = reconnect_delay_ * 2 < r.max_delay ? reconnect_delay_ * 2 : r.max_delay;
         }
-        text<255> m;
-        m.format("%s; reconnecting in %.1f s", why, reconnect_delay_);
-        message_ = m.view();
+        message_.append_format("; reconnecting in %.1f s", reconnect_delay_);
         status_ = link_status::reconnecting;
         phase_ = handshake_phase::none;
         state_.connected = false;
@@ -858,7 +882,7 @@ private:
         dialing_ = false;
     }
 
-    void attempt(seconds now) noexcept {
+    BORG_COLD void attempt(seconds now) noexcept {
         if (!dialing_) {
             ++reconnect_tries_;
             ++stats_.reconnect_attempts;
@@ -871,16 +895,14 @@ private:
             }
             dialing_ = false;
             if (r == reopen_result::failed) {
-                text<200> why;
-                why.format("cannot reopen %s (attempt %u: %s)", describe_.c_str(), reconnect_tries_,
-                           str(transport_.last_error()));
-                begin_reconnect(now, why.c_str());
+                message_.format("cannot reopen %s (attempt %u: %s)", describe_.c_str(), reconnect_tries_,
+                                str(transport_.last_error()));
+                begin_reconnect(now);
                 return;
             }
         } else if (!transport_.is_open()) {
-            text<200> why;
-            why.format("the link to %s is closed and this transport cannot be opened again", describe_.c_str());
-            begin_reconnect(now, why.c_str());
+            message_.format("the link to %s is closed and this transport cannot be opened again", describe_.c_str());
+            begin_reconnect(now);
             return;
         }
         out_head_ = out_size_ = 0;
@@ -916,6 +938,7 @@ private:
     text<63> subclass_;
     const arcos::robot_params* params_ = nullptr;
     std::optional<arcos::packet> config_;  // the last CONFIG that parse_config() read
+    std::uint8_t sip_cycle_ = 0;           // its SIP cycle, ms (0: none yet)
     unsigned session_bad_configs_ = 0;
     arcos::decoder_stats handshake_decoder_{};  // the decoder's counts when the handshake began
     std::uint64_t handshake_bytes_ = 0;

@@ -67,9 +67,30 @@ public:
     __attribute__((format(printf, 2, 3))) void format(const char* fmt, ...) noexcept {
         va_list args;
         va_start(args, fmt);
-        const int n = std::vsnprintf(chars_, Capacity + 1, fmt, args);
+        size_ = 0;
+        append_vformat(fmt, args);
         va_end(args);
-        size_ = n < 0 ? 0 : (static_cast<std::size_t>(n) > Capacity ? Capacity : static_cast<std::size_t>(n));
+    }
+    /// printf-style, after what is there; cut at the capacity.
+    __attribute__((format(printf, 2, 3))) void append_format(const char* fmt, ...) noexcept {
+        va_list args;
+        va_start(args, fmt);
+        append_vformat(fmt, args);
+        va_end(args);
+    }
+    void append_vformat(const char* fmt, va_list args) noexcept {
+        const std::size_t room = Capacity - size_;
+        const int n = std::vsnprintf(chars_ + size_, room + 1, fmt, args);
+        if (n > 0) size_ += static_cast<std::size_t>(n) > room ? room : static_cast<std::size_t>(n);
+        chars_[size_] = '\0';
+    }
+    /// What `write(char* out, std::size_t room)` puts after what is there:
+    /// it writes at most `room` characters and returns how many (text made
+    /// in place, with no buffer of its own).
+    template <class Write>
+    constexpr void append_with(Write&& write) noexcept {
+        const std::size_t n = write(chars_ + size_, Capacity - size_);
+        size_ += n < Capacity - size_ ? n : Capacity - size_;
         chars_[size_] = '\0';
     }
     constexpr void clear() noexcept {

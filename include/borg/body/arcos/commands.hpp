@@ -26,6 +26,7 @@
 // per-byte meanings (VEL2, DIGOUT, PTUPOS) are taken from that value.
 #pragma once
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -159,15 +160,17 @@ enum class bumpstall_mode : std::uint8_t { none = 0, front = 1, rear = 2, both =
 
 /// A command with no argument.
 [[nodiscard]] constexpr packet command_packet(command c) noexcept {
-    return *packet_writer{static_cast<std::uint8_t>(c)}.finish();
+    return packet::make(static_cast<std::uint8_t>(c), {});
 }
 /// A command with an integer argument (clamped to -32768..32767).
 [[nodiscard]] constexpr packet command_packet(command c, std::int64_t arg) noexcept {
-    return *packet_writer{static_cast<std::uint8_t>(c)}.arg_int(clamp_arg(arg)).finish();
+    const auto a = int_arg_bytes(clamp_arg(arg));
+    return packet::make(static_cast<std::uint8_t>(c), a);
 }
 /// A command with an unsigned 16-bit argument (GYROCALCW, SONARCYCLE, ...).
 [[nodiscard]] constexpr packet command_packet_uint(command c, std::uint16_t arg) noexcept {
-    return *packet_writer{static_cast<std::uint8_t>(c)}.arg_int(arg).finish();
+    const auto a = int_arg_bytes(arg);
+    return packet::make(static_cast<std::uint8_t>(c), a);
 }
 /// A command with a string argument; with `nul`, a NUL follows the characters
 /// (ARIA's comStr). Nothing if the packet would pass N = 200.

@@ -20,7 +20,8 @@
 // AMRISim does; N is 123 with the default strings). parse_config() reads
 // what is there: the fields up to the current trans KI are required, later
 // ones are read while bytes remain; its string fields are views into the
-// packet.
+// packet. config_sip_cycle() reads the required fields only, for the SIP
+// cycle (what a client keeps of the packet when it reads it).
 #pragma once
 
 #include <cstdint>
@@ -116,12 +117,10 @@ struct robot_config {
     return w.finish();
 }
 
-/// Reads a CONFIG packet; nothing if it is not type 0x20 or ends before
-/// the current trans KI.
-[[nodiscard]] inline std::optional<robot_config> parse_config(packet_view p) noexcept {
-    if (p.type() != config_packet_type) return std::nullopt;
-    packet_reader r{p};
-    robot_config c;
+namespace detail {
+/// The required fields, through the current trans KI, from r into c;
+/// false if the packet ends before them.
+inline bool read_config_required(packet_reader& r, robot_config& c) noexcept {
     c.robot_class = r.cstring();
     c.subclass = r.cstring();
     c.serial = r.cstring();
@@ -158,7 +157,28 @@ struct robot_config {
     c.trans_kp = r.u16();
     c.trans_kv = r.u16();
     c.trans_ki = r.u16();
-    if (r.overrun()) return std::nullopt;
+    return !r.overrun();
+}
+}  // namespace detail
+
+/// The SIP cycle (ms) of a CONFIG packet, read as parse_config() reads it;
+/// nothing where parse_config() gives nothing. It reads only the required
+/// fields (a client that needs no more keeps no parser of the rest).
+[[nodiscard]] inline std::optional<std::uint8_t> config_sip_cycle(packet_view p) noexcept {
+    if (p.type() != config_packet_type) return std::nullopt;
+    packet_reader r{p};
+    robot_config c;
+    if (!detail::read_config_required(r, c)) return std::nullopt;
+    return c.sip_cycle;
+}
+
+/// Reads a CONFIG packet; nothing if it is not type 0x20 or ends before
+/// the current trans KI.
+[[nodiscard]] inline std::optional<robot_config> parse_config(packet_view p) noexcept {
+    if (p.type() != config_packet_type) return std::nullopt;
+    packet_reader r{p};
+    robot_config c;
+    if (!detail::read_config_required(r, c)) return std::nullopt;
 
     // The rest only while it is there; the first field that does not fit
     // ends it. A field not sent reads as 0 (or empty), not as a default.

@@ -117,8 +117,11 @@ namespace detail {
 }  // namespace detail
 
 /// Robot-supplied text made safe to print (see the top of this file) into
-/// out[0..cap); returns the characters written (no NUL is added).
-[[nodiscard]] constexpr std::size_t escape_text(std::string_view in, char* out, std::size_t cap) noexcept {
+/// out[0..cap); returns the characters written (no NUL is added). With
+/// `lower_case`, ASCII letters come out lower-cased (as ARIA reads a
+/// subclass); an escape's hex digits stay as written.
+[[nodiscard]] constexpr std::size_t escape_text(std::string_view in, char* out, std::size_t cap,
+                                               bool lower_case = false) noexcept {
     constexpr char hex[] = "0123456789ABCDEF";
     std::size_t pos = 0;
     std::size_t safe = 0;  // the last boundary that leaves room for "..."
@@ -137,7 +140,7 @@ namespace detail {
                 unit[len++] = hex[c >> 4];
                 unit[len++] = hex[c & 0x0F];
             } else {
-                unit[len++] = static_cast<char>(c);
+                unit[len++] = static_cast<char>(lower_case && c >= 'A' && c <= 'Z' ? c - 'A' + 'a' : c);
             }
         }
         if (pos + len > cap) {

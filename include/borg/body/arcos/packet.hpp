@@ -12,7 +12,8 @@
 // a * 256 + b, words are summed modulo 2^16, and a last unpaired byte is
 // XORed into the low byte of the sum.
 //
-// - `packet`: the bytes of one packet, stored inline (no allocation).
+// - `packet`: the bytes of one packet, stored inline (no allocation);
+//   packet::make(type, data) builds one from its data bytes.
 // - `packet_view`: a complete, checked packet in bytes owned elsewhere.
 // - `packet_writer`: builds a packet field by field and refuses (ok() turns
 //   false, finish() gives nothing) any field that would take N past its
@@ -50,6 +51,15 @@ inline constexpr std::size_t safe_count = 200;
 inline constexpr std::uint8_t arg_type_positive = 0x3B;  // an integer >= 0: its value follows
 inline constexpr std::uint8_t arg_type_negative = 0x1B;  // an integer < 0: its magnitude follows
 inline constexpr std::uint8_t arg_type_string = 0x2B;    // a length byte and characters follow
+
+/// The three bytes of a client command's integer argument in
+/// -65535..65535: 0x3B and the value, or 0x1B and the magnitude; 2 bytes,
+/// little-endian.
+[[nodiscard]] constexpr std::array<std::uint8_t, 3> int_arg_bytes(std::int32_t v) noexcept {
+    const auto magnitude = static_cast<std::uint16_t>(v < 0 ? -v : v);
+    return {v < 0 ? arg_type_negative : arg_type_positive, static_cast<std::uint8_t>(magnitude & 0xFF),
+            static_cast<std::uint8_t>(magnitude >> 8)};
+}
 
 /// The checksum of a packet's type and data bytes (everything between the
 /// count byte and the checksum).
@@ -112,6 +122,25 @@ public:
     constexpr explicit packet(packet_view v) noexcept {
         for (std::size_t i = 0; i != v.size(); ++i) bytes_[i] = v.wire()[i];
         size_ = v.size();
+    }
+
+    /// The packet of a type and its data bytes, count and checksum filled
+    /// in (what packet_writer builds, without its field checks); empty if
+    /// the data pass the count's limit (more than max_count - 3 bytes).
+    [[nodiscard]] static constexpr packet make(std::uint8_t type, byte_span data) noexcept {
+        packet p;
+        if (data.size() > max_count - min_count) return p;
+        const std::size_t n = data.size() + min_count;
+        p.bytes_[0] = header_byte1;
+        p.bytes_[1] = header_byte2;
+        p.bytes_[2] = static_cast<std::uint8_t>(n);
+        p.bytes_[3] = type;
+        for (std::size_t i = 0; i != data.size(); ++i) p.bytes_[header_size + 1 + i] = data[i];
+        const std::uint16_t sum = checksum(byte_span{p.bytes_.data() + header_size, n - 2});
+        p.bytes_[n + 1] = static_cast<std::uint8_t>(sum >> 8);
+        p.bytes_[n + 2] = static_cast<std::uint8_t>(sum & 0xFF);
+        p.size_ = n + header_size;
+        return p;
     }
 
     [[nodiscard]] constexpr byte_span wire() const noexcept { return {bytes_.data(), size_}; }
@@ -201,13 +230,7 @@ public:
     /// in -65535..65535 can be written; others are refused.
     constexpr packet_writer& arg_int(std::int32_t v) noexcept {
         if (v > 0xFFFF || v < -0xFFFF) return fail();
-        if (reserve(3)) {
-            const auto magnitude = static_cast<std::uint16_t>(v < 0 ? -v : v);
-            put(v < 0 ? arg_type_negative : arg_type_positive);
-            put(static_cast<std::uint8_t>(magnitude & 0xFF));
-            put(static_cast<std::uint8_t>(magnitude >> 8));
-        }
-        return *this;
+        return bytes(int_arg_bytes(v));
     }
     /// A client command's string argument: 0x2B, the length, the characters;
     /// with `nul`, a NUL after them that the length does not count (as
