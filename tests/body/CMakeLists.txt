@@ -9,6 +9,7 @@ borg_add_doctest(test_body_arcos
     test_commands.cpp
     test_sip.cpp
     test_handshake.cpp
+    test_built_in_place.cpp
   LABELS body)
 # Bounds-checked std::array and std::span in the tests.
 target_compile_definitions(test_body_arcos PRIVATE _GLIBCXX_ASSERTIONS)

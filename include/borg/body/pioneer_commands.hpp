@@ -670,13 +670,13 @@ private:
     /// A limit or the grip pressure: the latest request (in whole units, as
     /// sent) and what was sent in this session.
     struct setting {
-        std::int64_t want = 0;
+        std::int32_t want = 0;  // within +-32767: set_limit, set_rate and set_grip_pressure refuse more
+        std::int32_t sent = 0;
         bool wanted = false;
-        std::int64_t sent = 0;
         bool sent_valid = false;
 
         void request(std::int64_t v) noexcept {
-            want = v;
+            want = static_cast<std::int32_t>(v);
             wanted = true;
         }
         void forget() noexcept { sent_valid = false; }
@@ -715,19 +715,19 @@ private:
 
     command_options opt_;
     request_refusal refusal_{};
-    // requested
-    motion_mode mode_ = motion_mode::none;
+    // requested (the doubles first, then the bytes: no padding between them)
     double trans_ = 0;
-    translation_kind trans_kind_ = translation_kind::speed;
     double move_ = 0;
-    bool move_pending_ = false;
     double rot_ = 0;
-    rotation_kind rot_kind_ = rotation_kind::rate;
     double heading_ = 0;
     double turn_ = 0;
-    bool turn_pending_ = false;
     double left_ = 0;
     double right_ = 0;
+    motion_mode mode_ = motion_mode::none;
+    translation_kind trans_kind_ = translation_kind::speed;
+    rotation_kind rot_kind_ = rotation_kind::rate;
+    bool move_pending_ = false;
+    bool turn_pending_ = false;
     bool motion_dirty_ = false;
     bool stop_requested_ = false;
     bool e_stop_requested_ = false;
@@ -776,18 +776,18 @@ private:
     };
     gripper_channel paddles_{};
     gripper_channel lift_{};
-    bool motors_ = false;
-    bool motors_requested_ = false;
     // sent
-    motion_mode sent_mode_ = motion_mode::none;
     std::int64_t sent_vel_ = 0;
-    translation_kind sent_trans_kind_ = translation_kind::speed;
     std::int64_t sent_rot_ = 0;
-    rotation_kind sent_rot_kind_ = rotation_kind::rate;
-    std::int16_t sent_vel2_ = 0;
     seconds last_motion_sent_ = never;
     seconds last_sent_ = never;
     seconds next_cycle_ = never;
+    std::int16_t sent_vel2_ = 0;
+    motion_mode sent_mode_ = motion_mode::none;
+    translation_kind sent_trans_kind_ = translation_kind::speed;
+    rotation_kind sent_rot_kind_ = rotation_kind::rate;
+    bool motors_ = false;
+    bool motors_requested_ = false;
 };
 
 }  // namespace borg::body

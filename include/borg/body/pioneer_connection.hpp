@@ -175,21 +175,24 @@ private:
     std::array<std::uint32_t, unassigned + 1> n_{};
 };
 
+/// The session's counts. The bytes and the packets sent are 64-bit; the
+/// rest count events that come at most a few times a second (4 x 10^9 of
+/// them is years of a robot's link), in 32 bits.
 struct connection_stats {
     std::uint64_t packets_sent = 0;
     std::uint64_t bytes_sent = 0;
-    std::uint64_t packets_dropped = 0;   // did not fit the output buffer
-    std::uint64_t sync_tries = 0;        // unanswered SYNC steps
-    std::uint64_t restarts = 0;          // wrong replies and left-open robots
-    std::uint64_t left_open_closes = 0;  // CLOSEs sent to a robot left open
-    std::uint64_t config_packets = 0;
-    std::uint64_t bad_configs = 0;       // CONFIG packets parse_config could not read (not kept)
-    std::uint64_t bad_sips = 0;          // SIPs too short to decode
     std::uint64_t bytes_received = 0;    // every byte read from the transport
-    std::uint64_t sip_losses = 0;        // times the SIPs stopped for sip_timeout
-    std::uint64_t motor_stops = 0;       // times STOP, VEL 0, RVEL 0 were sent for a loss
-    std::uint64_t reconnect_attempts = 0;  // transports reopened / handshakes started again
-    std::uint64_t reconnects = 0;          // sessions connected again after a loss
+    std::uint32_t packets_dropped = 0;   // did not fit the output buffer
+    std::uint32_t sync_tries = 0;        // unanswered SYNC steps
+    std::uint32_t restarts = 0;          // wrong replies and left-open robots
+    std::uint32_t left_open_closes = 0;  // CLOSEs sent to a robot left open
+    std::uint32_t config_packets = 0;
+    std::uint32_t bad_configs = 0;       // CONFIG packets parse_config could not read (not kept)
+    std::uint32_t bad_sips = 0;          // SIPs too short to decode
+    std::uint32_t sip_losses = 0;        // times the SIPs stopped for sip_timeout
+    std::uint32_t motor_stops = 0;       // times STOP, VEL 0, RVEL 0 were sent for a loss
+    std::uint32_t reconnect_attempts = 0;  // transports reopened / handshakes started again
+    std::uint32_t reconnects = 0;          // sessions connected again after a loss
     /// Packets sent, by command number.
     command_counts sent{};
     [[nodiscard]] std::uint32_t sent_of(arcos::command c) const noexcept { return sent[static_cast<std::uint8_t>(c)]; }
@@ -943,7 +946,7 @@ private:
     arcos::decoder_stats handshake_decoder_{};  // the decoder's counts when the handshake began
     std::uint64_t handshake_bytes_ = 0;
     unsigned stale_echoes_ = 0;
-    std::uint64_t bad_sips_at_last_sip_ = 0;
+    std::uint32_t bad_sips_at_last_sip_ = 0;
 
     pioneer_state state_{};
     arcos::odometry odometry_{};
