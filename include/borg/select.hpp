@@ -53,13 +53,19 @@ struct policy_of<selector_kind::fixed> {
 template <selector_kind Kind>
 using policy_of_t = typename detail::policy_of<Kind>::type;
 
+/// The settings of behavior B's selector, constants of B: its selector
+/// keeps none of them.
+template <class Behavior>
+struct selector_settings_of {
+    static constexpr select::selector_settings value{Behavior::reward, Behavior::timeout};
+};
+
 /// The selector of behavior B.
 template <class Behavior>
 struct selector_of {
-    using type = select::selector<policy_of_t<Behavior::selector>, Behavior::implementations::size>;
-    static type make(std::uint64_t seed) noexcept {
-        return type{select::selector_settings{Behavior::reward, Behavior::timeout}, seed};
-    }
+    using type = select::selector<policy_of_t<Behavior::selector>, Behavior::implementations::size,
+                                  selector_settings_of<Behavior>>;
+    static type make(std::uint64_t seed) noexcept { return type{seed}; }
 };
 
 template <class Behavior>

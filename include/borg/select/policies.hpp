@@ -147,7 +147,10 @@ struct epsilon_greedy {
 struct interval_estimation {
     static constexpr double z = 1.96;  // 95 %
     std::uint64_t min_tries = 5;
-    std::array<std::uint8_t, 64> order{};  // the shuffled order of the first tries
+    /// The PRNG as it was when the first choice shuffled the order of the
+    /// first tries: the order is drawn again from it at each choice (N
+    /// draws, a rare path), rather than kept (up to 64 bytes).
+    splitmix64 shuffle{};
     bool shuffled = false;
 
     /// mean - z sd / sqrt(n) of the durations; -infinity before the first run.
@@ -160,20 +163,31 @@ struct interval_estimation {
     std::size_t choose(const arms<N>& a, std::uint64_t excluded, splitmix64& rng) noexcept {
         static_assert(N <= 64);
         if (!shuffled) {
-            for (std::size_t i = 0; i != N; ++i) order[i] = static_cast<std::uint8_t>(i);
-            for (std::size_t i = N; i > 1; --i) {
-                const std::size_t j = static_cast<std::size_t>(rng.below(i));
-                const std::uint8_t t = order[i - 1];
-                order[i - 1] = order[j];
-                order[j] = t;
-            }
+            shuffle = rng;
+            std::array<std::uint8_t, N> drawn;
+            shuffle_order(drawn, rng);  // the draws the order takes from rng, once
             shuffled = true;
         }
+        std::array<std::uint8_t, N> order;
+        splitmix64 again = shuffle;
+        shuffle_order(order, again);
         for (std::size_t k = 0; k != N; ++k) {
             const std::size_t i = order[k];
             if (detail::allowed(excluded, i) && a[i].durations.count < min_tries) return i;
         }
         return detail::best_by<N>(excluded, [&](std::size_t i) { return -lower_bound(a[i]); });
+    }
+
+    /// A Fisher-Yates shuffle of 0..N-1 from rng.
+    template <std::size_t N>
+    static void shuffle_order(std::array<std::uint8_t, N>& order, splitmix64& rng) noexcept {
+        for (std::size_t i = 0; i != N; ++i) order[i] = static_cast<std::uint8_t>(i);
+        for (std::size_t i = N; i > 1; --i) {
+            const std::size_t j = static_cast<std::size_t>(rng.below(i));
+            const std::uint8_t t = order[i - 1];
+            order[i - 1] = order[j];
+            order[j] = t;
+        }
     }
 };
 
