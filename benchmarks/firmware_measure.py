@@ -94,13 +94,13 @@ def parse_measure(console):
     s = re.search(r"^measure: stack high_water (\d+) capacity (\d+) bytes$", console, re.M)
     if not s:
         fail("the console has no 'measure: stack high_water N capacity M bytes' line", console)
-    b = re.search(r"^measure: stack borg update (\d+) tick (\d+) observer_entry (\d+) tick_printing (\d+) "
-                  r"window (\d+) bytes$", console, re.M)
+    b = re.search(r"^measure: stack borg connect (\d+) update (\d+) tick (\d+) observer_entry (\d+) "
+                  r"tick_printing (\d+) window (\d+) bytes$", console, re.M)
     if not b:
-        fail("the console has no 'measure: stack borg update U tick T observer_entry O tick_printing P window W "
-             "bytes' line", console)
-    borg_stack = {k: int(b.group(i + 1)) for i, k in enumerate(("update", "tick", "observer", "tick_printing",
-                                                                 "window"))}
+        fail("the console has no 'measure: stack borg connect C update U tick T observer_entry O tick_printing P "
+             "window W bytes' line", console)
+    borg_stack = {k: int(b.group(i + 1)) for i, k in enumerate(("connect", "update", "tick", "observer",
+                                                                 "tick_printing", "window"))}
     back = re.search(r"^measure: clock backwards (\d+)$", console, re.M)
     if not back:
         fail("the console has no 'measure: clock backwards N' line", console)
@@ -288,19 +288,21 @@ def main():
     img_ram = image["data"] + image["bss"]
     print(f"| whole image (size -A) | {image['text']} | {image['rodata']} | {image['data']} | {image['bss']} | "
           f"{img_flash} | {img_ram} + stack |")
-    borg_flash = sum(flash(groups.get(o, zero)) for o in ("borg", "generated"))
+    # The initial values of borg's objects (.data: constant-initialized) are in flash too.
+    borg_flash = sum(flash(groups.get(o, zero)) for o in ("borg", "generated", "borg objects"))
     borg_state = sum(ram(groups.get(o, zero)) for o in ("borg", "generated", "borg objects"))
-    borg_stack_max = max(borg_stack["update"], borg_stack["tick"], borg_stack["observer"])
+    borg_stack_max = max(borg_stack["connect"], borg_stack["update"], borg_stack["tick"], borg_stack["observer"])
     print(f"\nstack high-water mark: {stack} bytes of {stack_cap} (the whole program's: the console's formatting "
           f"included)")
-    print(f"borg's stack, per call (painted below the caller's frame): the deepest update {borg_stack['update']}, "
+    print(f"borg's stack, per call (painted below the caller's frame): the handshake {borg_stack['connect']}, "
+          f"the deepest update {borg_stack['update']}, "
           f"tick without trace output {borg_stack['tick']}, borg's frames above the observer "
           f"{borg_stack['observer']} (a tick whose printer ran: {borg_stack['tick_printing']}, vsnprintf included) "
           f"bytes: {borg_stack_max}")
 
     checks = [
         ("worst control cycle (graph + protocol + polls)", worst_ins, WORST_CYCLE_LIMIT, "instructions"),
-        ("borg flash (borg:: + robot:: .text, .rodata, .data)", borg_flash, FLASH_LIMIT, "bytes"),
+        ("borg flash (borg:: + robot:: .text, .rodata, .data; its objects' .data)", borg_flash, FLASH_LIMIT, "bytes"),
         ("borg RAM (its objects and statics + its stack's high water)", borg_state + borg_stack_max, RAM_LIMIT,
          "bytes"),
     ]
@@ -319,7 +321,7 @@ def main():
             fail(f"the image has a heap: {', '.join(heap)}")
         if not (0 < stack < stack_cap):
             fail(f"the stack's high-water mark {stack} is not within its capacity {stack_cap}")
-        if max(borg_stack["update"], borg_stack["tick"]) >= borg_stack["window"]:
+        if max(borg_stack["connect"], borg_stack["update"], borg_stack["tick"]) >= borg_stack["window"]:
             fail(f"borg's stack filled the painted window ({borg_stack}): it is not measured")
         if not (worst_ins > 0 and borg_flash > 0 and borg_state > 0 and borg_stack_max > 0):
             fail("a figure was not measured (0)")

@@ -35,7 +35,8 @@
 //   the meter's own clock reads: about 30 instructions each).
 // The stack borg uses is measured per call: each update and each tick
 // paints 4 KiB below the caller's frame first (board::paint_stack_below,
-// outside the counted time) and scans it after; the deepest update, the
+// outside the counted time) and scans it after; the handshake (connect()),
+// the deepest update, the
 // deepest tick whose observer printed nothing, and borg's frames above the
 // observer when it is called (the printer's vsnprintf below them is the
 // application's) are reported; the whole program's high-water mark too.
@@ -99,6 +100,10 @@ public:
     void time_update(F&& f) {
         f();
     }
+    template <class F>
+    auto time_connect(F&& f) {
+        return f();
+    }
     template <class Say>
     void report(Say&&) const {}
 };
@@ -129,6 +134,14 @@ public:
             if (depth > high) high = depth;
             tick_mark_ = 0;
         }
+    }
+    /// f() is the handshake (the connection's connect()): only its stack is measured.
+    template <class F>
+    auto time_connect(F&& f) {
+        const std::uintptr_t mark = board::paint_stack_below(stack_window);
+        const auto r = f();
+        stack_connect_ = board::stack_depth_since(mark, stack_window);
+        return r;
     }
     /// f() is the body's update and returns the SIPs it decoded. An update
     /// that decoded a SIP begins a control cycle (and ends the one before).
@@ -181,8 +194,10 @@ public:
         say("measure: clock backwards %lu\n", static_cast<unsigned long>(backwards_));
         say("measure: stack high_water %lu capacity %lu bytes\n", static_cast<unsigned long>(board::stack_high_water()),
             static_cast<unsigned long>(board::stack_capacity()));
-        say("measure: stack borg update %lu tick %lu observer_entry %lu tick_printing %lu window %lu bytes\n",
-            static_cast<unsigned long>(stack_update_), static_cast<unsigned long>(stack_tick_),
+        say("measure: stack borg connect %lu update %lu tick %lu observer_entry %lu tick_printing %lu window %lu "
+            "bytes\n",
+            static_cast<unsigned long>(stack_connect_), static_cast<unsigned long>(stack_update_),
+            static_cast<unsigned long>(stack_tick_),
             static_cast<unsigned long>(stack_observer_), static_cast<unsigned long>(stack_tick_printing_),
             static_cast<unsigned long>(stack_window));
     }
@@ -205,7 +220,7 @@ private:
 
     static constexpr std::size_t stack_window = 4096;  // painted below each measured call
     std::uintptr_t tick_mark_ = 0;                     // the running tick's mark (0: none)
-    std::size_t stack_update_ = 0, stack_tick_ = 0, stack_observer_ = 0, stack_tick_printing_ = 0;
+    std::size_t stack_connect_ = 0, stack_update_ = 0, stack_tick_ = 0, stack_observer_ = 0, stack_tick_printing_ = 0;
     series per_cycle_[parts];
     series busy_, sip_update_, other_update_;
     std::uint64_t current_[parts] = {};

@@ -20,8 +20,10 @@
 // console line says which. Perception: the pose is the
 // odometry from the apartment's start pose; the robot is at a location
 // within 0.2 m of it; the cup is held when the paddles are closed with the
-// inner beam broken. The apartment's locations, doors and walls are
-// constants below (sim/worlds/apartment.world; there is no file system).
+// inner beam broken. The apartment's locations and walls are constants
+// below (sim/worlds/apartment.world; there is no file system). The
+// implementations are the host demo's, the same code:
+// examples/fetch_cup/implementations.hpp (with the apartment's doors).
 //
 // The console (semihosting) gets one line per link status change and per
 // behavior start, finish, failure, exception and stop, then a summary. Exit
@@ -44,11 +46,13 @@
 #include <cstdio>
 #include <numbers>
 #include <optional>
+#include <span>
 
 #include "behaviors.hpp"
 
 #include <borg/body/body_controller.hpp>
 #include <borg/executive.hpp>
+#include <borg/sim/geometry.hpp>
 
 #include "board/board.hpp"
 #include "measure.hpp"
@@ -74,12 +78,8 @@ __attribute__((format(printf, 1, 2))) void say(const char* fmt, ...) {
 
 // ------------------------------------------------------------ the apartment (sim/worlds/apartment.world)
 
-struct vec2 {
-    double x = 0, y = 0;
-};
-struct segment {
-    vec2 a, b;
-};
+using borg::sim::segment;
+using borg::sim::vec2;
 
 struct start_pose {
     double x = 1.0, y = 1.0, th = 0.0;
@@ -98,7 +98,7 @@ static_assert(borg::enumeration_traits<robot::location>::names.size() == locatio
 constexpr vec2 kitchen = location_at[static_cast<std::size_t>(robot::location::kitchen)];
 
 /// The walls and the furniture's edges (boxes as their four sides).
-constexpr std::array<segment, 10 + 6 * 4> walls = [] {
+constexpr std::array<segment, 10 + 6 * 4> apartment_walls = [] {
     std::array<segment, 10 + 6 * 4> w{};
     std::size_t n = 0;
     for (const segment s : {segment{{0, 0}, {9, 0}}, segment{{9, 0}, {9, 7}}, segment{{9, 7}, {0, 7}},
@@ -117,99 +117,22 @@ constexpr std::array<segment, 10 + 6 * 4> walls = [] {
     return w;
 }();
 
-/// The room a point is in: 0 hallway, 1 kitchen, 2 living room.
-int room_of(vec2 p) { return p.y < 2.0 ? 0 : (p.x < 4.0 ? 1 : 2); }
-
-double wrap(double a) {
-    while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
-    while (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
-    return a;
-}
-
-vec2 closest_point(const segment& s, vec2 p) {
-    const double dx = s.b.x - s.a.x, dy = s.b.y - s.a.y;
-    const double len2 = dx * dx + dy * dy;
-    double u = len2 > 0 ? ((p.x - s.a.x) * dx + (p.y - s.a.y) * dy) / len2 : 0;
-    u = std::clamp(u, 0.0, 1.0);
-    return {s.a.x + u * dx, s.a.y + u * dy};
-}
-
-struct pose2 {
-    double x = 0, y = 0, th = 0;
-    [[nodiscard]] vec2 position() const { return {x, y}; }
-    /// p in this pose's frame.
-    [[nodiscard]] vec2 to_local(vec2 p) const {
-        const double dx = p.x - x, dy = p.y - y, c = std::cos(th), s = std::sin(th);
-        return {c * dx + s * dy, -s * dx + c * dy};
-    }
-};
-
 }  // namespace
 
 // ------------------------------------------------------------ the body
 
-/// What the implementations drive: the Pioneer on the serial port.
+/// What the implementations drive: the Pioneer on the serial port, and the
+/// apartment's map (the body examples/fetch_cup/implementations.hpp asks for).
 struct robot_body {
     borg::body::pioneer_unit<firmware::uart_transport, firmware::board_clock>* unit = nullptr;
     bool act(borg::body::pioneer_action a, double v = borg::body::command_merger::none) { return unit->act(a, v); }
     void set_velocity(double v, double w) { unit->set_velocity(v, w); }
-    [[nodiscard]] static vec2 where(robot::location l) { return location_at[static_cast<std::size_t>(l)]; }
-};
-
-namespace {
-
-/// The robot's pose in the world frame, as perception last wrote it (fresh).
-template <class Ctx>
-std::optional<pose2> pose_of(Ctx& ctx) {
-    const auto& m = ctx.memory();
-    const auto x = m.value(robot::mem::pose_x);
-    const auto y = m.value(robot::mem::pose_y);
-    const auto th = m.value(robot::mem::pose_th);
-    if (!x || !y || !th || ctx.now() - m.written_at(robot::mem::pose_x) > 0.5) return std::nullopt;
-    return pose2{*x, *y, *th};
-}
-
-/// Turn towards `goal` on the spot, then drive to it steering. True once within `tolerance`.
-struct steering {
-    bool turning = true;
-    double distance = 0;
-    template <class Ctx>
-    bool drive(Ctx& ctx, vec2 goal, double tolerance) {
-        auto& body = ctx.body();
-        const auto p = pose_of(ctx);
-        if (!p) {
-            body.set_velocity(0, 0);
-            return false;
-        }
-        const double dx = goal.x - p->x, dy = goal.y - p->y;
-        distance = std::hypot(dx, dy);
-        if (distance < tolerance) return true;
-        const double err = wrap(std::atan2(dy, dx) - p->th);
-        if (turning && std::fabs(err) < 0.06) turning = false;
-        if (!turning && std::fabs(err) > 0.7) turning = true;
-        if (turning) {
-            body.set_velocity(0, std::clamp(1.5 * err, -0.8, 0.8));
-            return false;
-        }
-        body.set_velocity(std::clamp(0.8 * distance, 0.06, 0.45), std::clamp(2.0 * err, -0.6, 0.6));
-        return false;
+    /// Every location has its position (location_at's static_assert).
+    [[nodiscard]] static std::optional<vec2> where(robot::location l) {
+        return location_at[static_cast<std::size_t>(l)];
     }
+    [[nodiscard]] static std::span<const segment> walls() { return apartment_walls; }
 };
-
-// A parent fails when a child's failure lasts: a child that failed in its
-// update() is retried with its next implementation (retry_next) at its next
-// tick, so a failure seen for one tick only is not final.
-template <std::size_t N>
-struct failure_watch {
-    std::array<bool, N> seen{};
-    bool lasting(std::size_t i, bool failed_now) {
-        const bool r = failed_now && seen[i];
-        seen[i] = failed_now;
-        return r;
-    }
-};
-
-}  // namespace
 
 namespace {
 
@@ -225,127 +148,17 @@ void user_code(F&& f) {
 
 }  // namespace
 
-// ------------------------------------------------------------ implementations (as examples/fetch_cup's)
+// ------------------------------------------------------------ implementations (examples/fetch_cup's)
 
-// Turn towards the goal, then drive straight at it; fails where a wall is in the way.
-struct robot::goto_location_direct {
-    steering s;
-    bool blocked = false;
-    /// A wall ahead closer than 15 cm to the robot's body (radius 0.25 m), by the map.
-    template <class Ctx>
-    static bool wall_ahead(Ctx& ctx) {
-        const auto p = pose_of(ctx);
-        if (!p) return false;
-        for (const auto& wall : walls) {
-            const vec2 c = closest_point(wall, p->position());
-            if (std::hypot(c.x - p->x, c.y - p->y) < 0.40 && p->to_local(c).x > 0.05) return true;
-        }
-        return false;
-    }
-    void update(auto& ctx) { user_code([&] { step(ctx); }); }
-    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
-        const vec2 goal = robot_body::where(ctx.params().location);
-        if (blocked) return ctx.body().set_velocity(0, 0);
-        if (s.drive(ctx, goal, 0.08)) return ctx.body().set_velocity(0, 0);
-        const auto front = ctx.memory().value(robot::mem::sonar_front);
-        if (!s.turning && s.distance > 0.4 && ((front && *front < 0.3) || wall_ahead(ctx))) {
-            blocked = true;
-            ctx.body().set_velocity(0, 0);
-            ctx.set_failed("a wall is in the way");
-        }
-    }
-};
+/// The implementations' hook (examples/fetch_cup/implementations.hpp): their code, measured as the user's.
+template <class F>
+void fetch_cup_user_code(F&& f) {
+    user_code(f);
+}
+namespace fetch_cup_ns = robot;
+#include "../../examples/fetch_cup/implementations.hpp"
 
-// A path through the doors: to the door of the room the robot is in, through it, then to the goal.
-struct robot::goto_location_waypoints {
-    std::array<vec2, 4> path{};
-    std::size_t size = 0, next = 0;
-    bool planned = false;
-    steering s;
-    void plan(vec2 from, vec2 goal) {
-        const int a = room_of(from), b = room_of(goal);
-        if (a != b) {
-            if (a + b == 1) {  // hallway - kitchen, door at x 2.0
-                path[size++] = {2.0, a == 0 ? 1.4 : 2.6};
-                path[size++] = {2.0, a == 0 ? 2.6 : 1.4};
-            } else if (a + b == 2) {  // hallway - living room, door at x 6.6
-                path[size++] = {6.6, a == 0 ? 1.4 : 2.6};
-                path[size++] = {6.6, a == 0 ? 2.6 : 1.4};
-            } else {  // kitchen - living room, door at y 4.5
-                path[size++] = {a == 1 ? 3.4 : 4.6, 4.5};
-                path[size++] = {a == 1 ? 4.6 : 3.4, 4.5};
-            }
-        }
-        path[size++] = goal;
-    }
-    void update(auto& ctx) { user_code([&] { step(ctx); }); }
-    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
-        const vec2 goal = robot_body::where(ctx.params().location);
-        if (!planned) {
-            const auto p = pose_of(ctx);
-            if (!p) return;
-            plan(p->position(), goal);
-            planned = true;
-        }
-        const bool last = next + 1 == size;
-        if (s.drive(ctx, path[next], last ? 0.08 : 0.15)) {
-            if (last) return ctx.body().set_velocity(0, 0);
-            ++next;
-            s.turning = true;
-        }
-    }
-};
-
-struct robot::open_gripper_1 {
-    void on_start(auto& ctx) { user_code([&] { ctx.body().act(OPEN); }); }
-    void update(auto& ctx) { user_code([&] { ctx.body().set_velocity(0, 0); }); }
-};
-
-// Creep towards the cup until it breaks the inner beam (no bearing from SIPs: straight on).
-struct robot::approach_object_1 {
-    void update(auto& ctx) { user_code([&] { step(ctx); }); }
-    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
-        const auto& m = ctx.memory();
-        const auto bearing = m.value(robot::mem::cup_bearing);
-        if (bearing && ctx.now() - m.written_at(robot::mem::cup_bearing) <= 0.5) {
-            ctx.body().set_velocity(std::fabs(*bearing) < 0.3 ? 0.06 : 0.0, std::clamp(1.5 * *bearing, -0.4, 0.4));
-        } else {
-            ctx.body().set_velocity(0.06, 0.0);
-        }
-    }
-};
-
-struct robot::close_gripper_1 {
-    void on_start(auto& ctx) { user_code([&] { ctx.body().act(CLOSE); }); }
-    void update(auto& ctx) { user_code([&] { ctx.body().set_velocity(0, 0); }); }
-};
-
-struct robot::grab_object_1 {
-    failure_watch<1> w;
-    void update(auto& ctx) { user_code([&] { step(ctx); }); }
-    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
-        if (w.lasting(0, ctx.child(robot::children::grab_object_1::approach).failed())) ctx.set_failed("approach failed");
-    }
-};
-
-struct robot::walk_and_grab_1 {
-    failure_watch<2> w;
-    void update(auto& ctx) { user_code([&] { step(ctx); }); }
-    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
-        if (w.lasting(0, ctx.child(robot::children::walk_and_grab_1::grab).failed())) ctx.set_failed("grab failed");
-        if (w.lasting(1, ctx.child(robot::children::walk_and_grab_1::walk_to_kitchen).failed()))
-            ctx.set_failed("walk_to_kitchen failed");
-    }
-};
-
-struct robot::fetch_cup_1 {
-    failure_watch<2> w;
-    void update(auto& ctx) { user_code([&] { step(ctx); }); }
-    [[gnu::noinline]] void step(auto& ctx) {  // out of line: its code is the application's, not in borg's tick
-        if (w.lasting(0, ctx.child(robot::children::fetch_cup_1::to_table).failed())) ctx.set_failed("to_table failed");
-        if (w.lasting(1, ctx.child(robot::children::fetch_cup_1::deliver).failed())) ctx.set_failed("deliver failed");
-    }
-};
+using fetch_cup_impl::wrap;
 
 // ------------------------------------------------------------ the program
 
@@ -564,7 +377,7 @@ int main() {
     say("robot: fetch_cup on the Pioneer on %.*s; the pose from odometry from the start pose (%.2f, %.2f), the cup "
         "from the gripper's beams; the behaviors ticked %s\n",
         static_cast<int>(board::serial_name().size()), board::serial_name().data(), start.x, start.y, paced);
-    const bool connected = conn.connect();
+    const bool connected = meter.time_connect([] { return conn.connect(); });
     watch();
     if (!connected) {
         const auto e = conn.error();
