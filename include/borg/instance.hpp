@@ -2,9 +2,11 @@
 //
 // An instance holds its status, flags, start time and name (instance_core,
 // the same class for every behavior), and what depends on its behavior: its
-// parameters, its failure reasons and the state of its running
-// implementation, i.e. the user's implementation object and the instances
-// of its children. The implementations of one behavior share storage
+// parameters, the state of its running implementation, i.e. the user's
+// implementation object and the instances of its children, and, last, out
+// of the tick's way, its failure reasons (compact records, see
+// failure_list in borg/status.hpp; reasons() gives a failure_view). The
+// implementations of one behavior share storage
 // (borg/detail/implementation_storage.hpp): only one runs at a time.
 //
 // The tick of a running instance (see README "The tick"):

@@ -21,7 +21,7 @@ if(NOT BORG_ARM_NONE_EABI_SIZE OR NOT BORG_ARM_NONE_EABI_NM)
 endif()
 
 set(BORG_FIRMWARE_TEXT_LIMIT 8192 CACHE STRING "firmware_footprint: tick.cpp's .text must be smaller (bytes)")
-set(BORG_FIRMWARE_STATE_LIMIT 2048 CACHE STRING
+set(BORG_FIRMWARE_STATE_LIMIT 1536 CACHE STRING
     "firmware_footprint: the borg state (tick.cpp's .data + .bss, and the executive) must be smaller (bytes)")
 
 add_test(NAME firmware_footprint
