@@ -12,6 +12,8 @@
 // simulator's world with --robot sim; otherwise only from the robot's SIPs.
 // Prints one line per start, finish, failure, exception and stop, then a
 // summary. Exit status 0 when the cup reached the kitchen in every episode.
+// The implementations but follow_me's are implementations.hpp, the same
+// code as the robot firmware's (firmware/robot/main.cpp).
 //
 // On a robot's link (tcp:, serial:) every change of the link's status is
 // printed (`t=  12.3 s  link     sip_lost: no SIP from ... for 2.0 s: STOP,
@@ -47,6 +49,7 @@
 #include <memory>
 #include <numbers>
 #include <optional>
+#include <span>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -67,8 +70,9 @@ using borg::sim::vec2;
 // ------------------------------------------------------------ the body
 
 /// What the implementations drive: the Pioneer (whatever its link) and the
-/// world's map. The Pioneer's unit is reached through two function
-/// pointers, so the behavior graph is compiled once for every link.
+/// world's map (the body implementations.hpp asks for). The Pioneer's unit
+/// is reached through two function pointers, so the behavior graph is
+/// compiled once for every link.
 struct robot_body {
     void* unit = nullptr;
     bool (*act_fn)(void*, borg::body::pioneer_action, double) = nullptr;
@@ -82,6 +86,7 @@ struct robot_body {
         if (!p) return std::nullopt;
         return p->position;
     }
+    [[nodiscard]] std::span<const borg::sim::segment> walls() const { return world->walls(); }
 };
 
 template <class Unit>
@@ -90,57 +95,6 @@ robot_body make_body(Unit& u, const borg::sim::world& w) {
             [](void* p, borg::body::pioneer_action a, double v) { return static_cast<Unit*>(p)->act(a, v); },
             [](void* p, double v, double om) { static_cast<Unit*>(p)->set_velocity(v, om); }, &w};
 }
-
-namespace {
-
-double wrap(double a) {
-    while (a > std::numbers::pi) a -= 2 * std::numbers::pi;
-    while (a <= -std::numbers::pi) a += 2 * std::numbers::pi;
-    return a;
-}
-
-/// The robot's pose in the world frame, as perception last wrote it (fresh).
-template <class Ctx>
-std::optional<borg::sim::pose2> pose_of(Ctx& ctx) {
-    const auto& m = ctx.memory();
-    const auto x = m.value(fetch::mem::pose_x);
-    const auto y = m.value(fetch::mem::pose_y);
-    const auto th = m.value(fetch::mem::pose_th);
-    if (!x || !y || !th || ctx.now() - m.written_at(fetch::mem::pose_x) > 0.5) return std::nullopt;
-    return borg::sim::pose2{*x, *y, *th};
-}
-
-/// Turn towards `goal` on the spot, then drive to it steering. True once within `tolerance`.
-struct steering {
-    bool turning = true;
-    double distance = 0;
-    template <class Ctx>
-    bool drive(Ctx& ctx, vec2 goal, double tolerance) {
-        auto& body = ctx.body();
-        const auto p = pose_of(ctx);
-        if (!p) {
-            body.set_velocity(0, 0);
-            return false;
-        }
-        const double dx = goal.x - p->x, dy = goal.y - p->y;
-        distance = std::hypot(dx, dy);
-        if (distance < tolerance) return true;
-        const double err = wrap(std::atan2(dy, dx) - p->th);
-        if (turning && std::fabs(err) < 0.06) turning = false;
-        if (!turning && std::fabs(err) > 0.7) turning = true;
-        if (turning) {
-            body.set_velocity(0, std::clamp(1.5 * err, -0.8, 0.8));
-            return false;
-        }
-        body.set_velocity(std::clamp(0.8 * distance, 0.06, 0.45), std::clamp(2.0 * err, -0.6, 0.6));
-        return false;
-    }
-};
-
-/// The apartment's rooms and doors (sim/worlds/apartment.world).
-int room_of(vec2 p) { return p.y < 2.0 ? 0 : (p.x < 4.0 ? 1 : 2); }  // hallway, kitchen, living room
-
-}  // namespace
 
 // ------------------------------------------------------------ implementations
 
@@ -152,137 +106,16 @@ struct fetch::follow_me_1 {
     }
 };
 
-// Turn towards the goal, then drive straight at it: quick where nothing is in
-// the way, and fails where a wall is (the sonar, or the map, shows it close
-// ahead: it stops before touching it).
-struct fetch::goto_location_direct {
-    steering s;
-    bool blocked = false;
-    /// A wall ahead closer than 15 cm to the robot's body (radius 0.25 m), by the map.
-    template <class Ctx>
-    static bool wall_ahead(Ctx& ctx) {
-        const auto p = pose_of(ctx);
-        if (!p) return false;
-        for (const auto& wall : ctx.body().world->walls()) {
-            const vec2 c = borg::sim::closest_point(wall, p->position());
-            if (borg::sim::distance(c, p->position()) < 0.40 && p->to_local(c).x > 0.05) return true;
-        }
-        return false;
-    }
-    void update(auto& ctx) {
-        const auto goal = ctx.body().where(ctx.params().location);
-        if (!goal) return ctx.set_failed("no such location in the world");
-        if (blocked) return ctx.body().set_velocity(0, 0);
-        if (s.drive(ctx, *goal, 0.08)) return ctx.body().set_velocity(0, 0);
-        const auto front = ctx.memory().value(fetch::mem::sonar_front);
-        if (!s.turning && s.distance > 0.4 && ((front && *front < 0.3) || wall_ahead(ctx))) {
-            blocked = true;
-            ctx.body().set_velocity(0, 0);
-            ctx.set_failed("a wall is in the way");
-        }
-    }
-};
+// The others, shared with the robot firmware (firmware/robot/main.cpp): the
+// host runs their code as it is.
+template <class F>
+void fetch_cup_user_code(F&& f) {
+    f();
+}
+namespace fetch_cup_ns = fetch;
+#include "implementations.hpp"
 
-// A path through the doors: to the door of the room the robot is in, through
-// it, then to the goal.
-struct fetch::goto_location_waypoints {
-    std::array<vec2, 4> path{};
-    std::size_t size = 0, next = 0;
-    bool planned = false;
-    steering s;
-    void plan(vec2 from, vec2 goal) {
-        const int a = room_of(from), b = room_of(goal);
-        if (a != b) {
-            if (a + b == 1) {  // hallway - kitchen, door at x 2.0
-                path[size++] = {2.0, a == 0 ? 1.4 : 2.6};
-                path[size++] = {2.0, a == 0 ? 2.6 : 1.4};
-            } else if (a + b == 2) {  // hallway - living room, door at x 6.6
-                path[size++] = {6.6, a == 0 ? 1.4 : 2.6};
-                path[size++] = {6.6, a == 0 ? 2.6 : 1.4};
-            } else {  // kitchen - living room, door at y 4.5
-                path[size++] = {a == 1 ? 3.4 : 4.6, 4.5};
-                path[size++] = {a == 1 ? 4.6 : 3.4, 4.5};
-            }
-        }
-        path[size++] = goal;
-    }
-    void update(auto& ctx) {
-        const auto goal = ctx.body().where(ctx.params().location);
-        if (!goal) return ctx.set_failed("no such location in the world");
-        if (!planned) {
-            const auto p = pose_of(ctx);
-            if (!p) return;
-            plan(p->position(), *goal);
-            planned = true;
-        }
-        const bool last = next + 1 == size;
-        if (s.drive(ctx, path[next], last ? 0.08 : 0.15)) {
-            if (last) return ctx.body().set_velocity(0, 0);
-            ++next;
-            s.turning = true;
-        }
-    }
-};
-
-struct fetch::open_gripper_1 {
-    void on_start(auto& ctx) { ctx.body().act(OPEN); }
-    void update(auto& ctx) { ctx.body().set_velocity(0, 0); }
-};
-
-// Creep towards the cup (steering by its bearing when perception sees it)
-// until it breaks the inner beam.
-struct fetch::approach_object_1 {
-    void update(auto& ctx) {
-        const auto& m = ctx.memory();
-        const auto bearing = m.value(fetch::mem::cup_bearing);
-        if (bearing && ctx.now() - m.written_at(fetch::mem::cup_bearing) <= 0.5) {
-            ctx.body().set_velocity(std::fabs(*bearing) < 0.3 ? 0.06 : 0.0, std::clamp(1.5 * *bearing, -0.4, 0.4));
-        } else {
-            ctx.body().set_velocity(0.06, 0.0);
-        }
-    }
-};
-
-struct fetch::close_gripper_1 {
-    void on_start(auto& ctx) { ctx.body().act(CLOSE); }
-    void update(auto& ctx) { ctx.body().set_velocity(0, 0); }
-};
-
-// A parent fails when a child's failure lasts: a child that failed in its
-// update() is retried with its next implementation (retry_next) at its next
-// tick, so a failure seen for one tick only is not final.
-template <std::size_t N>
-struct failure_watch {
-    std::array<bool, N> seen{};
-    bool lasting(std::size_t i, bool failed_now) {
-        const bool r = failed_now && seen[i];
-        seen[i] = failed_now;
-        return r;
-    }
-};
-
-struct fetch::grab_object_1 {
-    failure_watch<1> w;
-    void update(auto& ctx) {
-        if (w.lasting(0, ctx.child(fetch::children::grab_object_1::approach).failed())) ctx.set_failed("approach failed");
-    }
-};
-
-struct fetch::walk_and_grab_1 {
-    failure_watch<2> w;
-    void update(auto& ctx) {
-        if (w.lasting(0, ctx.child(fetch::children::walk_and_grab_1::grab).failed())) ctx.set_failed("grab failed");
-        if (w.lasting(1, ctx.child(fetch::children::walk_and_grab_1::walk_to_kitchen).failed())) ctx.set_failed("walk_to_kitchen failed");
-    }
-};
-
-struct fetch::fetch_cup_1 {
-    failure_watch<2> w;
-    void update(auto& ctx) {
-        if (w.lasting(0, ctx.child(fetch::children::fetch_cup_1::to_table).failed())) ctx.set_failed("to_table failed");
-        if (w.lasting(1, ctx.child(fetch::children::fetch_cup_1::deliver).failed())) ctx.set_failed("deliver failed");
-    }
-};
+using fetch_cup_impl::wrap;
 
 // ------------------------------------------------------------ observer
 
