@@ -121,10 +121,11 @@ def tool(argv):
     return r.stdout
 
 
-def owner(mangled):
-    """Which part of the program a symbol belongs to, from its mangled name."""
+def nested_names(mangled):
+    """The leading source names of a mangled C++ name and what follows them
+    (_ZN4borg4body5arcos... -> ([borg, body, arcos], ...)); ([], "") for a C name, (["std"], ...) for std."""
     if not mangled.startswith("_Z"):
-        return "runtime"  # C: newlib, libgcc, the start-up code's handlers
+        return [], ""
     s = mangled[2:]
     while s[:2] in ("GV", "Th", "Tv") or s[:1] in ("Z", "L"):  # guard variables, local entities, internal linkage
         s = s[2:] if s[:2] in ("GV", "Th", "Tv") else s[1:]
@@ -133,28 +134,32 @@ def owner(mangled):
         while s[:1] in ("K", "V", "r", "R", "O"):
             s = s[1:]
     if s.startswith("St"):
-        return "runtime"
-    m = re.match(r"(\d+)", s)
-    if not m:
-        return "runtime"
-    n = int(m.group(1))
-    first = s[len(m.group(1)):len(m.group(1)) + n]
+        return ["std"], s[2:]
+    names = []
+    while len(names) < 3:
+        m = re.match(r"L?(\d+)", s)  # L: a name with internal linkage
+        if not m:
+            break
+        n = int(m.group(1))
+        names.append(s[m.end():m.end() + n])
+        s = s[m.end() + n:]
+    return names, s
+
+
+def owner(mangled):
+    """Which part of the program a symbol belongs to, from its mangled name."""
+    names, rest = nested_names(mangled)
+    if not names or names[0] == "std":
+        return "runtime"  # C (newlib, libgcc, the start-up code's handlers) and the C++ library
+    first = names[0]
     if first == "borg":
         return "borg"
     if first == "robot":
         # The implementations are the application's code, declared in the generated namespace.
-        rest = s[len(m.group(1)) + n:]
-        m2 = re.match(r"(\d+)", rest)
-        if m2 and rest[m2.end():m2.end() + int(m2.group(1))] in IMPLEMENTATIONS:
-            return "application"
-        return "generated"
+        return "application" if len(names) > 1 and names[1] in IMPLEMENTATIONS else "generated"
     if first == "_GLOBAL__N_1":
-        rest = s[len(m.group(1)) + n:]
-        m2 = re.match(r"L?(\d+)", rest)
-        if m2 and rest[m2.end():m2.end() + int(m2.group(1))] in BORG_OBJECTS and \
-                rest[m2.end() + int(m2.group(1)):] == "E":
-            return "borg objects"
-        return "application"
+        whole_object = len(names) == 2 and rest == "E"  # (anonymous namespace)::conn itself, not a member
+        return "borg objects" if whole_object and names[1] in BORG_OBJECTS else "application"
     if first in ("board", "firmware"):
         return "board"
     return "application"
@@ -255,8 +260,8 @@ def main():
           f"{per_count:g} instructions (the resolution); at 168 MHz, 1 instruction per cycle assumed\n")
     print(f"| per control cycle | mean (instructions) | max (instructions) | max at | max at 168 MHz |")
     print(f"|---|---|---|---|---|")
-    rows = [("graph: exec.tick without its trace output and the implementations' code", "graph"), ("protocol: the SIP's update and the next "
-            "(decode, memory, commands)", "protocol"), ("polls: the other updates (bytes apart from the SIP's, the link's timers)", "polls"),
+    rows = [("graph: exec.tick without its trace output and the implementations' code", "graph"), ("protocol: a SIP's update and the one after "
+            "the tick before (decode, memory, commands)", "protocol"), ("polls: the other updates (bytes apart from the SIP's, the link's timers)", "polls"),
             ("perception (firmware/robot)", "perceive"),
             ("the implementations' update and on_start (firmware/robot, inside the tick)", "user"),
             ("trace lines (printer: vsnprintf, console)", "trace"),

@@ -60,7 +60,7 @@ sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."
 from qemu_run import proc_lines  # noqa: E402
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from firmware_measure import fail, tool  # noqa: E402
+from firmware_measure import fail, nested_names, tool  # noqa: E402
 
 SHIFT = 0
 SYSTICK_HZ = 1000  # board::init: SysTick at 1 kHz
@@ -71,30 +71,6 @@ CALLEES, CALLERS = 6, 6  # the callers listed: of this many soft-float helpers, 
 GROUPS = ("libgcc soft-float (double helpers)", "other libgcc/newlib", "borg::body::arcos", "borg::body",
           "borg:: (graph and the rest)", "main", "board/firmware", "outside any symbol")
 SOFT_FLOAT = re.compile(r"^__(aeabi_(c?[df]\w*|\w*2[df]\w*)|[a-z]*(df|sf)[a-z]*\d?)$")
-
-
-def nested_names(mangled):
-    """The leading source names of a mangled C++ name (_ZN4borg4body5arcos... -> [borg, body, arcos])."""
-    if not mangled.startswith("_Z"):
-        return []
-    s = mangled[2:]
-    while s[:2] in ("GV", "Th", "Tv") or s[:1] in ("Z", "L"):  # guard variables, local entities, internal linkage
-        s = s[2:] if s[:2] in ("GV", "Th", "Tv") else s[1:]
-    if s.startswith("N"):
-        s = s[1:]
-        while s[:1] in ("K", "V", "r", "R", "O"):
-            s = s[1:]
-    if s.startswith("St"):
-        return ["std"]
-    names = []
-    while len(names) < 3:
-        m = re.match(r"(\d+)", s)
-        if not m:
-            break
-        n = int(m.group(1))
-        names.append(s[m.end():m.end() + n])
-        s = s[m.end() + n:]
-    return names
 
 
 def archive_ranges(map_file):
@@ -126,7 +102,7 @@ def group_of(mangled, demangled, addr, archives, starts):
         return GROUPS[0]
     if mangled == "main":
         return GROUPS[5]
-    names = nested_names(mangled)
+    names, _ = nested_names(mangled)
     if names[:1] == ["borg"]:
         if names[1:2] == ["body"]:
             return GROUPS[2] if names[2:3] == ["arcos"] else GROUPS[3]

@@ -14,13 +14,15 @@
 //   }
 //   meter.report(say);                                      // "measure: ..." lines
 //
-// A control cycle is the robot's: from the update that decoded a SIP to the
-// update that decodes the next one, with the tick (or ticks, or none, as
-// the loop paces them) and the updates between. Its parts, each kept as
-// count, mean and maximum per cycle:
-// - protocol: the body's update that decoded a SIP and the update right
-//   after it, which sends the cycle's commands (body_controller sends them
-//   in the update after the SIP's);
+// A control cycle is one tick and the body's work before it, with one SIP
+// at most: it ends after each tick, and before an update that decodes a
+// SIP when it holds one already (the loop ticked less often than SIPs
+// came). So whatever the tick rate, a cycle holds at most one SIP's
+// decode, the commands sent after the tick before, and one tick. Its
+// parts, each kept as count, mean and maximum per cycle:
+// - protocol: the body's updates that decoded a SIP, and the update right
+//   after each, which sends the commands of the tick between them
+//   (body_controller sends them in the update after the SIP's);
 // - polls: the body's other updates (bytes that came apart from the SIP's,
 //   the link's timers: the loop updates only when bytes came or
 //   body_controller::next_due() is due);
@@ -133,6 +135,7 @@ public:
             std::size_t& high = current_[index(part::trace)] != trace_before ? stack_tick_printing_ : stack_tick_;
             if (depth > high) high = depth;
             tick_mark_ = 0;
+            close_cycle(board::now(), busy_now());  // a tick ends its control cycle
         }
     }
     /// f() is the handshake (the connection's connect()): only its stack is measured.
@@ -144,7 +147,8 @@ public:
         return r;
     }
     /// f() is the body's update and returns the SIPs it decoded. An update
-    /// that decoded a SIP begins a control cycle (and ends the one before).
+    /// that decodes a SIP while the cycle already holds one ends that cycle
+    /// first (no tick came between the two SIPs).
     template <class F>
     void time_update(F&& f) {
         const std::uintptr_t mark = board::paint_stack_below(stack_window);
@@ -156,17 +160,17 @@ public:
         if (depth > stack_update_) stack_update_ = depth;
         const double at = board::now();
         if (sips != 0) {
-            if (cycle_open_) close_cycle(cycle_start_, busy_before);
-            cycle_open_ = true;
-            cycle_start_ = at;
+            if (cycle_has_sip_) close_cycle(at, busy_before);
+            cycle_has_sip_ = true;
         }
         const bool protocol = sips != 0 || after_sip_;
         current_[index(protocol ? part::protocol : part::polls)] += spent;
         (sips != 0 ? sip_update_ : other_update_).add(spent, at);
         after_sip_ = sips != 0;
     }
-    /// Closes the control cycle that began at the SIP of time t (board seconds); busy: the busy count at its end.
+    /// Closes the control cycle at time t (board seconds); busy_end: the busy count at its end.
     void close_cycle(double t, std::uint64_t busy_end) {
+        cycle_has_sip_ = false;
         current_[index(part::graph)] =
             current_[index(part::tick)] - current_[index(part::trace)] - current_[index(part::user)];
         current_[index(part::control)] =
@@ -227,8 +231,7 @@ private:
     std::uint64_t last_busy_ = 0;
     std::uint32_t backwards_ = 0;  // board::cycles() or the busy count went back (the board's clock is wrong)
     bool after_sip_ = false;
-    bool cycle_open_ = false;  // a SIP came: its cycle runs until the next SIP's update
-    double cycle_start_ = 0;
+    bool cycle_has_sip_ = false;  // the cycle holds an update that decoded a SIP
 };
 
 }  // namespace firmware
