@@ -18,12 +18,15 @@
 //   (8N1 at the robot's baud rate) with receive and transmit interrupts.
 // - now() is monotonic, in seconds since init(): the SysTick's milliseconds
 //   plus the sub-millisecond part from SysTick's current value, so two
-//   readings within one millisecond differ.
+//   readings within one millisecond differ. milliseconds() is the SysTick
+//   count alone (no arithmetic: cheap enough for every wake-up).
 // - serial_read() and serial_write() never block and never allocate: the
 //   interrupt handlers move bytes between the UART and two fixed ring
 //   buffers (serial_capacity bytes each). serial_write() takes what fits and
 //   returns how many it took. A byte received while the receive ring is
-//   full is dropped and counted (serial_stats().rx_dropped).
+//   full is dropped and counted (serial_stats().rx_dropped; rx_bytes counts
+//   every byte received, so a loop can tell when the line went quiet).
+//   serial_pending() is how many bytes wait in the receive ring.
 // - console() writes text for a person (the semihosting console on QEMU;
 //   a debug UART or nothing on a board without a debugger). exit(status)
 //   ends the program: it first drains the serial port's transmit ring
@@ -40,6 +43,9 @@
 // - The start-up code paints the free stack (the RAM between .bss and the
 //   stack pointer) with a pattern; stack_high_water() scans it and says how
 //   many bytes of stack were used at most since reset, of stack_capacity().
+//   For measuring one call, paint_stack_below() paints below the caller's
+//   frame and stack_depth_since() scans that part; stack_pointer() is the
+//   current one.
 // Semihosting (console and exit on QEMU) halts a real core that has no
 // debugger attached: it is behind one switch, BORG_BOARD_SEMIHOSTING
 // (CMake option BORG_FIRMWARE_SEMIHOSTING), and only in the board's file.
