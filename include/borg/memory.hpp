@@ -117,10 +117,12 @@ struct is_wasever_query : std::false_type {};
 template <class E>
 struct is_wasever_query<expr::wasever_query<E>> : std::true_type {};
 
+/// The stamp first, so that a one-byte value (bool, an enumeration) and the
+/// written flag share the stamp's alignment padding: 16 bytes, not 24.
 template <class Key>
 struct key_slot {
-    typename Key::type value{};
     seconds written_at = never;  // never: now - never is +inf, so a key never written is never fresh
+    typename Key::type value{};
     bool written = false;
 };
 
