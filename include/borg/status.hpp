@@ -159,8 +159,7 @@ struct failure_sink {
             if (((codes[i] >> 2) & 3u) == static_cast<unsigned>(r.kind) && texts[codes[i] & 3u] == r.text) return false;
         }
         if (used == detail::failure_text_slots) return drop();
-        if (size == capacity) return drop();
-        texts[used] = r.text;
+        texts[used] = r.text;  // a slot no record names yet: harmless if append() drops the reason
         return append(static_cast<std::uint8_t>(detail::text_code | (static_cast<unsigned>(r.kind) << 2) | used), r.at);
     }
 

@@ -471,7 +471,7 @@ public:
                 }
                 break;
             case link_status::connected:
-                sooner((state_.last_sip_at > connected_at_ ? state_.last_sip_at : connected_at_) + opt_.sip_timeout);
+                sooner(sip_watch_since() + opt_.sip_timeout);
                 break;
             case link_status::sip_lost:
                 if (opt_.reconnect.enabled) sooner(lost_since_ + opt_.reconnect.lost_timeout);
@@ -779,9 +779,14 @@ private:
             return;
         }
         if (status_ == link_status::connected) {
-            const seconds since = state_.last_sip_at > connected_at_ ? state_.last_sip_at : connected_at_;
+            const seconds since = sip_watch_since();
             if (now - since > opt_.sip_timeout) sips_lost(now, since);
         }
+    }
+
+    /// What the SIP watch counts from: the last SIP, or the connection if none came since.
+    [[nodiscard]] seconds sip_watch_since() const noexcept {
+        return state_.last_sip_at > connected_at_ ? state_.last_sip_at : connected_at_;
     }
 
     BORG_COLD void handshake_timers(seconds now) noexcept {

@@ -169,14 +169,13 @@ void write_robot_state(Memory& memory, const pioneer_state& s, seconds now) noex
         write_if_declared<"gripper.outer_beam", Prefix>(memory, (r.digin & arcos::digin_outer_beam) != 0, now);
     }
     using schema = typename Memory::schema;
-    constexpr bool any_sonar_group = !std::is_void_v<find_key_t<schema, join(Prefix, fixed_string{"sonar.front"})>> ||
-                                     !std::is_void_v<find_key_t<schema, join(Prefix, fixed_string{"sonar.rear"})>> ||
-                                     !std::is_void_v<find_key_t<schema, join(Prefix, fixed_string{"sonar.left"})>> ||
-                                     !std::is_void_v<find_key_t<schema, join(Prefix, fixed_string{"sonar.right"})>>;
-    std::array<double, 4> nearest{};
-    if constexpr (any_sonar_group) nearest = nearest_sonars(s);
+    constexpr auto declared = []<fixed_string Name>() { return !std::is_void_v<find_key_t<schema, join(Prefix, Name)>>; };
+    std::array<double, 4> nearest{};  // computed once, if any of the four keys is declared
+    if constexpr (declared.template operator()<"sonar.front">() || declared.template operator()<"sonar.rear">() ||
+                  declared.template operator()<"sonar.left">() || declared.template operator()<"sonar.right">())
+        nearest = nearest_sonars(s);
     const auto sonar = [&]<fixed_string Name>(sonar_group g) {
-        if constexpr (!std::is_void_v<find_key_t<schema, join(Prefix, Name)>>) {
+        if constexpr (declared.template operator()<Name>()) {
             const double d = nearest[static_cast<std::size_t>(g)];
             if (!std::isnan(d)) write_if_declared<Name, Prefix>(memory, d, now);
         }
