@@ -8,7 +8,6 @@
 #include <string_view>
 #include <type_traits>
 
-#include <boost/hana/for_each.hpp>
 #include <fmt/core.h>
 
 namespace {
@@ -18,13 +17,13 @@ void print_behavior() {
     fmt::print("{}\n", Behavior::name);
     if (!Behavior::description.empty()) fmt::print("  {}\n", Behavior::description);
     fmt::print("  postcondition  {}\n", Behavior::postcondition.text);
-    boost::hana::for_each(Behavior::exceptions, [](const auto& e) { fmt::print("  exception      {}\n", e.text); });
+    Behavior::exceptions.for_each([](const auto& e) { fmt::print("  exception      {}\n", e.text); });
     if (Behavior::timeout != borg::no_timeout) fmt::print("  timeout        {} s\n", Behavior::timeout);
     [&]<class... Impl>(borg::type_list<Impl...>) {
         (
             [] {
                 fmt::print("  implementation {}\n", Impl::name);
-                boost::hana::for_each(Impl::children, [](const auto& c) {
+                Impl::children.for_each([](const auto& c) {
                     fmt::print("    child {:<16} {:<16} when {}{}\n", c.name, std::remove_cvref_t<decltype(c)>::behavior::name,
                                c.precondition.text, c.stop_on_exception ? "  (stops on exception)" : "");
                 });

@@ -300,7 +300,12 @@ private:
             for (auto& i : b.implementations) out_ += "struct " + i.name + ";  // implements " + b.name + "\n";
         out_ += "\n// The behaviors, defined below (each implementation's declaration names its behavior).\n\n";
         for (auto& b : cfg_.behaviors) out_ += "struct " + b.name + ";\n";
-        out_ += "\n";
+        out_ += "\n/// Every behavior of " + comment_text(o_.config_names.front()) +
+                (o_.config_names.size() > 1 ? " and the others" : "") +
+                ", in file order: each behavior names it (config_behaviors), and the\n"
+                "/// executive finds a graph's behaviors among them.\nusing behavior_list = borg::type_list<";
+        for (std::size_t i = 0; i != cfg_.behaviors.size(); ++i) out_ += (i ? ", " : "") + ns_ + "::" + cfg_.behaviors[i].name;
+        out_ += ">;\n\n";
     }
 
     std::string expression(const condition& c, const behavior& owner, int index) const {
@@ -368,7 +373,7 @@ private:
                 out_ += "    using type = " + ns_ + "::" + impl.name + ";\n";
                 out_ += "    using behavior = " + ns_ + "::" + b.name + ";\n";
                 out_ += "    static constexpr bool children_declared = " + std::string(impl.children_declared ? "true" : "false") + ";\n";
-                out_ += "    static constexpr auto children = boost::hana::make_tuple(";
+                out_ += "    static constexpr auto children = borg::declarations(";
                 for (std::size_t ci = 0; ci != impl.children.size(); ++ci) {
                     const child& c = impl.children[ci];
                     const behavior& cb = cfg_.behaviors[static_cast<std::size_t>(c.behavior_index)];
@@ -387,13 +392,14 @@ private:
             out_ += "    static constexpr std::string_view description = " + string_view_literal(b.description) + ";\n";
             out_ += "    using params_type = " + ns_ + "::" + b.name + "_params;\n";
             out_ += "    using memory_schema = " + ns_ + "::memory_schema;\n";
+            out_ += "    using config_behaviors = " + ns_ + "::behavior_list;\n";
             out_ += "    /// The parameters as conditions: self.<parameter>.\n    struct self {\n";
             for (auto& p : b.params)
                 out_ += "        static constexpr auto " + p.name + " = borg::param<" + cpp_string(p.name) + ", &" + ns_ +
                         "::" + b.name + "_params::" + p.name + ">;\n";
             out_ += "    };\n";
             out_ += "    static constexpr auto postcondition = " + named(b.postcondition, b, "    ") + ";\n";
-            out_ += "    static constexpr auto exceptions = boost::hana::make_tuple(";
+            out_ += "    static constexpr auto exceptions = borg::declarations(";
             for (std::size_t ei = 0; ei != b.exceptions.size(); ++ei)
                 out_ += std::string(ei ? "," : "") + "\n        " + named(b.exceptions[ei], b, "        ");
             out_ += ");\n";
@@ -414,11 +420,7 @@ private:
             out_ += "    constexpr borg::behavior_spec<" + ns_ + "::" + b.name + "> " + b.name + "(" + ns_ + "::" + b.name +
                     "_params params = {}) const noexcept { return {params}; }\n";
         }
-        out_ += "};\n\ninline constexpr all_behaviors ab{};\n\n/// Every behavior of " + comment_text(o_.config_names.front()) +
-                (o_.config_names.size() > 1 ? " and the others" : "") +
-                ", in file order.\nusing behavior_list = borg::type_list<";
-        for (std::size_t i = 0; i != cfg_.behaviors.size(); ++i) out_ += (i ? ", " : "") + ns_ + "::" + cfg_.behaviors[i].name;
-        out_ += ">;\n\n";
+        out_ += "};\n\ninline constexpr all_behaviors ab{};\n\n";
         close_ns();
     }
 };

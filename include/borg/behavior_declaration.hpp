@@ -6,7 +6,7 @@
 //   B::name, B::description          std::string_view
 //   B::params_type                   the parameter struct (an aggregate)
 //   B::postcondition                 a borg::named_condition
-//   B::exceptions                    a boost::hana::tuple of named_conditions
+//   B::exceptions                    a borg::declaration_list of named_conditions
 //   B::timeout                       seconds, or borg::no_timeout
 //   B::selector                      borg::selector_kind
 //   B::reward, B::retry_next         borg::reward_kind, unsigned (see select/)
@@ -15,13 +15,13 @@
 //   I::name                          std::string_view
 //   using type = ...                 the C++ type that implements it
 //   I::children_declared             true when behaviors.config lists its children
-//   I::children                      a boost::hana::tuple of child_declarations
+//   I::children                      a borg::declaration_list of child_declarations
 #pragma once
 
 #include <limits>
 #include <string_view>
 
-#include <boost/hana/tuple.hpp>
+#include "borg/declaration_list.hpp"
 
 #include "borg/expr/named_condition.hpp"
 #include "borg/expr/terminals.hpp"
@@ -95,7 +95,7 @@ inline constexpr expr::named_condition<expr::literal<bool>> always{"True", expr:
 ///   static constexpr auto children = borg::children(borg::declare_child(...), ...);
 template <class... Children>
 constexpr auto children(Children... c) noexcept {
-    return boost::hana::make_tuple(c...);
+    return declarations(c...);
 }
 
 }  // namespace borg

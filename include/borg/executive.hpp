@@ -21,8 +21,6 @@
 #include <type_traits>
 #include <utility>
 
-#include <boost/hana/for_each.hpp>
-
 #include "borg/attributes.hpp"
 #include "borg/context.hpp"
 #include "borg/detail/executive_arguments.hpp"
@@ -68,6 +66,7 @@ public:
     using root_behavior = Root;
     using memory_type = borg::memory<typename Root::memory_schema, watched_queries_t<Root>>;
     using behaviors = behaviors_in_graph_t<Root>;
+    static_assert(detail::instance_types_completed<behaviors_below_first_t<Root>>::value);  // before root_ (see there)
 
     /// An executive with a body of its own; `seed` seeds the selectors.
     explicit executive(std::uint64_t seed = 1) noexcept
@@ -88,6 +87,7 @@ public:
     /// Starts the root behavior (stopping a run in progress first). Its
     /// clock starts now, or at the first tick if there was none yet.
     BORG_ENTRY void start(const typename Root::params_type& params = {}, bool stop_root_on_exception = false) {
+        static_assert(code_instantiated);
         root_.restart(*this);
         root_.init(Root::name, params, stop_root_on_exception, next_id());
         root_.start(*this);
@@ -115,11 +115,15 @@ public:
             memory_.set_now(now);
         }
         ++ticks_;
+        static_assert(code_instantiated);
         if (root_.status() == status::running) root_.tick(*this);
     }
 
     /// Stops the root behavior and everything below it.
-    BORG_ENTRY void stop() { root_.stop(*this, "stopped by the executive"); }
+    BORG_ENTRY void stop() {
+        static_assert(code_instantiated);
+        root_.stop(*this, "stopped by the executive");
+    }
 
     // ------------------------------------------------------------ state
 
@@ -258,14 +262,20 @@ private:
         if constexpr (detail::behavior_wasever<B>::type::size != 0) {  // else nothing to watch, and no code
             auto watch = [&](const auto& q) { memory_.watch(q); };
             expr::for_each_wasever(B::postcondition.expression, watch);
-            boost::hana::for_each(B::exceptions, [&](const auto& e) { expr::for_each_wasever(e.expression, watch); });
+            B::exceptions.apply([&](const auto&... e) { detail::in_order{(expr::for_each_wasever(e.expression, watch), 0)...}; });
             [&]<class... I>(type_list<I...>) {
-                (boost::hana::for_each(children_of<I>(),
-                                       [&](const auto& c) { expr::for_each_wasever(c.precondition.expression, watch); }),
+                (children_of<I>().apply([&](const auto&... c) {
+                     detail::in_order{(expr::for_each_wasever(c.precondition.expression, watch), 0)...};
+                 }),
                  ...);
             }(typename B::implementations{});
         }
     }
+
+    /// The instances' steps and ticks, instantiated children first, before
+    /// the root's (see detail::instance_code_instantiated): what start, tick
+    /// and stop assert first.
+    static constexpr bool code_instantiated = detail::instance_code_instantiated<executive, behaviors_below_first_t<Root>>::value;
 
     std::optional<Body> owned_body_;
     Body* body_;

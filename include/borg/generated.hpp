@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string_view>
 
-#include <boost/hana/tuple.hpp>
+#include "borg/declaration_list.hpp"
 
 #include "borg/behavior_declaration.hpp"
 #include "borg/condition.hpp"

@@ -8,12 +8,10 @@
 #include <string_view>
 #include <type_traits>
 
-#include <boost/hana/tuple.hpp>
-#include <boost/hana/unpack.hpp>
-
 #include "borg/behavior_declaration.hpp"
 #include "borg/expr/wasever_nodes.hpp"
 #include "borg/fixed_string.hpp"
+#include "borg/detail/graph_walk.hpp"
 #include "borg/detail/type_list_operations.hpp"
 #include "borg/type_list.hpp"
 #include "borg/detail/unqualified.hpp"
@@ -30,7 +28,7 @@ struct is_complete<T, std::void_t<decltype(sizeof(T))>> : std::true_type {};
 template <class T>
 inline constexpr bool dependent_false_v = false;
 
-inline constexpr boost::hana::tuple<> no_children{};
+inline constexpr declaration_list<> no_children{};
 
 }  // namespace detail
 
@@ -72,7 +70,7 @@ namespace detail {
 template <class Tuple>
 struct child_behaviors;
 template <class... C>
-struct child_behaviors<boost::hana::tuple<C...>> {
+struct child_behaviors<declaration_list<C...>> {
     using type = type_list<typename C::behavior...>;
 };
 }  // namespace detail
@@ -90,7 +88,7 @@ inline constexpr std::size_t no_such_child = static_cast<std::size_t>(-1);
 /// The index of I's child named Name, or no_such_child.
 template <class I, fixed_string Name>
 constexpr std::size_t child_index() noexcept {
-    return boost::hana::unpack(children_of<I>(), [](const auto&... c) {
+    return children_of<I>().apply([](const auto&... c) {
         std::size_t i = 0, found = no_such_child;
         ((found = (found == no_such_child && c.name == Name.view()) ? i : found, ++i), ...);
         return found;
@@ -160,10 +158,6 @@ struct containment_check {
 };
 }  // namespace detail
 
-/// True, or a build error naming the cycle.
-template <class Root>
-inline constexpr bool graph_is_acyclic_v = detail::containment_check<Root>::value;
-
 // ---------------------------------------------------------------- reach
 
 namespace detail {
@@ -173,21 +167,136 @@ template <class... I>
 struct all_children<type_list<I...>> {
     using type = concat_t<child_behaviors_t<I>...>;
 };
-/// B and every behavior below it, each once (B first). One instantiation
-/// per behavior, whatever the number of its instances.
+/// B and every behavior below it, each once (B first), by a walk that
+/// recurses once per level of the graph: the universe of a root that does
+/// not list its config's behaviors (a hand-written declaration), once
+/// containment_check found no cycle.
 template <class B>
 struct behaviors_below {
     template <class... C>
     static auto collect(type_list<C...>) -> merge_distinct_t<type_list<B>, typename behaviors_below<C>::type...>;
     using type = decltype(collect(typename all_children<typename B::implementations>::type{}));
 };
+
+/// A behavior that names the behaviors of its config (the generated
+/// header's `using config_behaviors = behavior_list;`).
+template <class B>
+concept lists_config_behaviors = requires { typename B::config_behaviors; };
+
+/// The behaviors among which Root's graph is: those of its config, or those
+/// a recursive walk finds below a hand-written declaration.
+template <class Root>
+struct graph_universe {
+    using type = typename behaviors_below<Root>::type;
+};
+template <lists_config_behaviors Root>
+struct graph_universe<Root> {
+    using type = typename Root::config_behaviors;
+};
+
+/// The behaviors of I's children as the walk over a universe sees them:
+/// those behaviors.config lists, or those of the C++ type's `children`;
+/// none while that type is not defined: a behavior of the config that the
+/// root does not reach need not be implemented in the program, and one it
+/// reaches fails the build with implementation_type_is_defined's error
+/// when its instance is built.
+template <class I, int Source = I::children_declared ? 1 : is_complete<typename I::type>::value ? 2 : 0>
+struct walked_children {  // 1: from behaviors.config (without the C++ type)
+    using type = typename child_behaviors<unqualified_t<decltype(I::children)>>::type;
+};
+template <class I>
+struct walked_children<I, 2> {  // the C++ type's, if it has any
+    using type = child_behaviors_t<I>;
+};
+template <class I>
+struct walked_children<I, 0> {
+    using type = type_list<>;
+};
+template <class I>
+using walked_children_t = typename walked_children<I>::type;
+
+/// The walk over Root's graph (borg/detail/graph_walk.hpp).
+template <class Root>
+struct walk_from {
+    using universe = typename graph_universe<Root>::type;
+    static constexpr std::size_t root = position_in_v<universe, Root>;
+    static_assert(root != absent, "borg graph: the root behavior is not in the list of its config's behaviors");
+    static constexpr auto value = graph_walk<walked_children_t, universe>::from(root);
+};
+
+template <class Walk, std::size_t... K>
+auto first_seen_types(std::index_sequence<K...>)
+    -> type_list<type_at_t<typename Walk::universe, Walk::value.first_seen[K]>...>;
+template <class Walk, std::size_t... K>
+auto below_first_types(std::index_sequence<K...>)
+    -> type_list<type_at_t<typename Walk::universe, Walk::value.below_first[K]>...>;
+template <class Walk, std::size_t... K>
+auto cycle_error(std::index_sequence<K...>) -> behavior_contains_itself<
+    type_at_t<typename Walk::universe, Walk::value.cycle[0]>,
+    type_at_t<typename type_at_t<typename Walk::universe, Walk::value.cycle[Walk::value.cycle_length - 1]>::implementations,
+              Walk::value.through>,
+    type_at_t<typename Walk::universe, Walk::value.cycle[K]>...>;
 }  // namespace detail
+
+/// Instantiated only when a child's behavior is not one of its config's
+/// behaviors (a child declared in C++ with a behavior of another config):
+/// the template arguments are the parent behavior and the child's position
+/// among its children.
+template <class Parent, std::size_t Child>
+struct child_behavior_is_not_in_the_config {
+    static_assert(detail::dependent_false_v<Parent>,
+                  "borg graph: a child's behavior is not declared in the same behaviors.config as its parent (the "
+                  "template arguments name the parent and the child's position among its children, counted "
+                  "over all its implementations)");
+    static constexpr bool value = false;
+};
+
+namespace detail {
+template <class Root>
+constexpr bool graph_can_run() {
+    if constexpr (lists_config_behaviors<Root>) {
+        using walk = walk_from<Root>;
+        if constexpr (walk::value.cycle_length != 0)
+            return decltype(cycle_error<walk>(std::make_index_sequence<walk::value.cycle_length>{}))::value;
+        else if constexpr (walk::value.stranger_parent != absent)
+            return child_behavior_is_not_in_the_config<type_at_t<typename walk::universe, walk::value.stranger_parent>,
+                                                       walk::value.stranger_child>::value;
+        else
+            return true;
+    } else {
+        return containment_check<Root>::value;  // before the walk: it recurses through the graph
+    }
+}
+template <class Root>
+struct graph_lists {
+    using walk = walk_from<Root>;
+    using first_seen = decltype(first_seen_types<walk>(std::make_index_sequence<walk::value.reached>{}));
+    using below_first = decltype(below_first_types<walk>(std::make_index_sequence<walk::value.reached>{}));
+};
+struct no_graph_lists {
+    using first_seen = void;
+    using below_first = type_list<>;
+};
+}  // namespace detail
+
+/// True, or a build error naming the cycle (or the child of another config).
+template <class Root>
+inline constexpr bool graph_is_acyclic_v = detail::graph_can_run<Root>();
 
 /// Root and every behavior below it, each once (root first). For a graph
 /// with a cycle (a build error named by graph_is_acyclic_v), Root alone.
 template <class Root>
-using behaviors_in_graph_t = typename std::conditional_t<graph_is_acyclic_v<Root>, detail::behaviors_below<Root>,
-                                                         std::type_identity<type_list<Root>>>::type;
+using behaviors_in_graph_t = std::conditional_t<graph_is_acyclic_v<Root>,
+                                                typename std::conditional_t<graph_is_acyclic_v<Root>, detail::graph_lists<Root>,
+                                                                            detail::no_graph_lists>::first_seen,
+                                                type_list<Root>>;
+
+/// The same behaviors, each after every behavior below it (empty for a
+/// graph with a cycle): the order in which the executive completes their
+/// instance types.
+template <class Root>
+using behaviors_below_first_t =
+    typename std::conditional_t<graph_is_acyclic_v<Root>, detail::graph_lists<Root>, detail::no_graph_lists>::below_first;
 
 // ---------------------------------------------------------------- latches
 
@@ -195,7 +304,7 @@ namespace detail {
 template <class Tuple>
 struct precondition_wasever;
 template <class... C>
-struct precondition_wasever<boost::hana::tuple<C...>> {
+struct precondition_wasever<declaration_list<C...>> {
     using type = concat_t<expr::wasever_nodes_t<decltype(std::declval<C>().precondition.expression)>...>;
 };
 template <class Impls>
@@ -207,7 +316,7 @@ struct implementations_wasever<type_list<I...>> {
 template <class Tuple>
 struct exceptions_wasever;
 template <class... E>
-struct exceptions_wasever<const boost::hana::tuple<E...>> {  // B::exceptions, a constexpr member
+struct exceptions_wasever<const declaration_list<E...>> {  // B::exceptions, a constexpr member
     using type = concat_t<expr::wasever_nodes_t<typename E::expression_type>...>;
 };
 template <class B>

@@ -27,14 +27,13 @@
 #include <type_traits>
 #include <utility>
 
-#include <boost/hana/length.hpp>
-
 #include "borg/attributes.hpp"
 #include "borg/detail/implementation_hook_forms.hpp"
 #include "borg/detail/implementation_hooks.hpp"
 #include "borg/detail/similar_hook_name_check.hpp"
 #include "borg/detail/implementation_state.hpp"
 #include "borg/detail/implementation_storage.hpp"
+#include "borg/detail/in_order.hpp"
 #include "borg/detail/instance_core.hpp"
 #include "borg/detail/instance_environment.hpp"
 #include "borg/detail/type_list_operations.hpp"
@@ -65,7 +64,7 @@ public:
     static_assert(Behavior::timeout > 0,  // no_timeout is +infinity
                   "borg: a behavior's timeout must be a positive number of seconds, or borg::no_timeout");
     static constexpr std::size_t exception_count =
-        decltype(boost::hana::length(Behavior::exceptions))::value;
+        detail::unqualified_t<decltype(Behavior::exceptions)>::size;
     static_assert(exception_count < detail::max_failure_table, "borg: a behavior has at most 239 exceptions");
     /// The timeout (if B has one), each exception, and four set_failed reasons.
     using reasons_type = failure_list<(Behavior::timeout != no_timeout ? 1 : 0) + exception_count + detail::failure_text_slots>;
@@ -146,8 +145,17 @@ public:
     void for_each(F& f, std::size_t depth) const {
         f(*this, depth);
         with_implementation([&](const auto& st) {
-            st.children.apply([&](const auto&... child) { (child.for_each(f, depth + 1), ...); });
+            st.children.apply([&](const auto&... child) { detail::in_order{(child.for_each(f, depth + 1), 0)...}; });
         });
+    }
+
+    /// True; its use instantiates B's steps and tick for runtime RT (see
+    /// detail::instance_code_instantiated below).
+    template <class RT>
+    static constexpr bool code_instantiated() noexcept {
+        (void)&steps<RT>;
+        (void)&behavior_instance::tick<RT>;
+        return true;
     }
 
     /// The state of the running implementation, if it is I.
@@ -239,7 +247,7 @@ private:
     // One function per behavior and implementation: the steps of the tick
     // over the children (C) and the exceptions (E) as folds, not helper
     // templates (each would be compiled once more per behavior), nor generic
-    // lambdas or hana::unpack (g++ compiles a lambda in a member template of
+    // lambdas (g++ compiles a lambda in a member template of
     // a class template much more slowly).
     template <class RT, class I, std::size_t... C, std::size_t... E>
     void tick_running(RT& rt, detail::implementation_state<I>& st, std::index_sequence<C...>, std::index_sequence<E...>) {
@@ -273,8 +281,9 @@ private:
         }
         // 4. children, in declared order: a running one is ticked; an idle
         //    one starts when its precondition holds, and is ticked if it runs
-        //    (one call of each child's tick, so that it is inlined here)
-        ((static_cast<detail::child_slot_t<I, C>&>(st.children).instance.status() == status::running ||
+        //    (one call of each child's tick, so that it is inlined here;
+        //    in_order rather than a fold: borg/detail/in_order.hpp)
+        detail::in_order{((static_cast<detail::child_slot_t<I, C>&>(st.children).instance.status() == status::running ||
                   (static_cast<detail::child_slot_t<I, C>&>(st.children).instance.status() == status::idle &&
                    detail::child_declaration_v<I, C>.precondition.holds(
                        static_cast<detail::condition_env_t<env_type, decltype(detail::child_declaration_v<I, C>.precondition)>>(env)) &&
@@ -284,8 +293,7 @@ private:
                         .instance.start_run(rt, static_cast<detail::child_slot_t<I, C>&>(st.children).instance.access(rt)),
                     static_cast<detail::child_slot_t<I, C>&>(st.children).instance.status() == status::running))
               ? static_cast<detail::child_slot_t<I, C>&>(st.children).instance.tick(rt)
-              : void()),
-         ...);
+              : void()), 0)...};
         // 5. update (a build error if it exists but cannot be called so, or
         //    if a member is named like a hook misspelt: borg/detail/implementation_hook_forms.hpp,
         //    borg/detail/similar_hook_name_check.hpp)
@@ -320,9 +328,8 @@ private:
     static void stop_children_of([[maybe_unused]] RT& rt, [[maybe_unused]] detail::implementation_state<I>& st,
                                  [[maybe_unused]] std::string_view why, std::index_sequence<K...>) {
         // through the shared rare path, with each child's steps
-        (static_cast<detail::child_slot_t<I, K>&>(st.children)
-             .instance.stop_run(rt, static_cast<detail::child_slot_t<I, K>&>(st.children).instance.access(rt), why),
-         ...);
+        detail::in_order{(static_cast<detail::child_slot_t<I, K>&>(st.children)
+             .instance.stop_run(rt, static_cast<detail::child_slot_t<I, K>&>(st.children).instance.access(rt), why), 0)...};
     }
 
     /// The chosen implementation's state, its children initialized from their declarations.
@@ -339,11 +346,10 @@ private:
     static void init_children([[maybe_unused]] RT& rt, [[maybe_unused]] detail::implementation_state<I>& st,
                               std::index_sequence<C...>) {
         // what init() does, written here (no init compiled per child)
-        ((static_cast<detail::child_slot_t<I, C>&>(st.children)
+        detail::in_order{(static_cast<detail::child_slot_t<I, C>&>(st.children)
               .instance.name_it(detail::child_declaration_v<I, C>.name, detail::child_declaration_v<I, C>.stop_on_exception,
                                 rt.next_id()),
-          static_cast<detail::child_slot_t<I, C>&>(st.children).instance.params_ = detail::child_declaration_v<I, C>.params),
-         ...);
+          static_cast<detail::child_slot_t<I, C>&>(st.children).instance.params_ = detail::child_declaration_v<I, C>.params, 0)...};
     }
 
     /// f(state) for the running implementation's state, if one runs.
@@ -406,5 +412,34 @@ private:
     [[no_unique_address]] std::conditional_t<may_retry, detail::retry_state, no_retry_state> retry_{};
     reasons_type reasons_{};
 };
+
+namespace detail {
+/// Completes the instance type of each behavior of List, in order. Given
+/// the behaviors below each one first (behaviors_below_first_t), no
+/// instance type is completed inside another's (an instance holds its
+/// children's), so that the depth of a graph costs no template
+/// instantiation depth: a chain of a thousand behaviors compiles.
+template <class List>
+struct instance_types_completed;
+template <class... B>
+struct instance_types_completed<type_list<B...>> {
+    static constexpr std::array<std::size_t, 1 + sizeof...(B)> sizes{0, sizeof(behavior_instance<B>)...};  // in order: a braced list
+    static constexpr bool value = sizes[0] == 0;
+};
+
+/// Instantiates the steps and the tick of each behavior of List for
+/// runtime RT, in order. A compiler instantiates a function that another
+/// instantiation asks for one level deeper than it, even when it defers the
+/// work: a parent's tick asking for its children's would nest once per
+/// level of the graph. Asked for from the executive, children first, each
+/// is one level below the executive's.
+template <class RT, class List>
+struct instance_code_instantiated;
+template <class RT, class... B>
+struct instance_code_instantiated<RT, type_list<B...>> {
+    static constexpr std::array<bool, 1 + sizeof...(B)> each{true, behavior_instance<B>::template code_instantiated<RT>()...};
+    static constexpr bool value = each[0];
+};
+}  // namespace detail
 
 }  // namespace borg

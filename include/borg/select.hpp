@@ -7,6 +7,7 @@
 // policies and borg/select/persistence.hpp for saving what was learned.
 #pragma once
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <type_traits>
@@ -53,12 +54,21 @@ struct policy_of<selector_kind::fixed> {
 template <selector_kind Kind>
 using policy_of_t = typename detail::policy_of<Kind>::type;
 
-/// The settings of behavior B's selector, constants of B: its selector
-/// keeps none of them.
-template <class Behavior>
-struct selector_settings_of {
-    static constexpr select::selector_settings value{Behavior::reward, Behavior::timeout};
+/// Selector settings as constants of a type: a selector given them keeps
+/// none of them. Named by their values, not by a behavior, so that the
+/// behaviors of a graph whose selectors are alike (same policy, number of
+/// implementations, reward and timeout) share one selector type, and its
+/// choose and record are compiled once for all of them.
+/// (The timeout as its bits: clang 14 takes no double as a template argument.)
+template <reward_kind Reward, std::uint64_t TimeoutBits>
+struct fixed_selector_settings {
+    static constexpr select::selector_settings value{Reward, std::bit_cast<double>(TimeoutBits)};
 };
+
+/// The settings of behavior B's selector, constants of B.
+template <class Behavior>
+using selector_settings_of =
+    fixed_selector_settings<Behavior::reward, std::bit_cast<std::uint64_t>(static_cast<double>(Behavior::timeout))>;
 
 /// The selector of behavior B.
 template <class Behavior>

@@ -2,8 +2,6 @@
 // on its own, then used as a program would.
 #include "behaviors.hpp"
 
-#include <boost/hana/at.hpp>
-#include <boost/hana/size.hpp>
 #include <boost/pfr.hpp>
 #include <doctest/doctest.h>
 
@@ -100,7 +98,7 @@ TEST_CASE("postconditions and exceptions are typed conditions with their text an
     env.where = robot::location::kitchen;
     CHECK(robot::goto_location::postcondition.holds(env));
 
-    const auto& stalled = boost::hana::at_c<0>(robot::goto_location::exceptions);
+    const auto& stalled = borg::declaration_at<0>(robot::goto_location::exceptions);
     CHECK(stalled.text == "m.isnow(robot.stalled == true)");
     CHECK_FALSE(stalled.holds(env));
     env.stalled = true;
@@ -115,9 +113,9 @@ TEST_CASE("postconditions and exceptions are typed conditions with their text an
 
 TEST_CASE("children declared in behaviors.config: behavior, parameters, precondition, stop on exception") {
     constexpr auto& children = robot::walk_and_grab_1_declaration::children;
-    static_assert(decltype(boost::hana::size(children))::value == 2);
-    constexpr auto& grab = boost::hana::at_c<0>(children);
-    constexpr auto& walk = boost::hana::at_c<1>(children);
+    static_assert(std::remove_cvref_t<decltype(children)>::size == 2);
+    constexpr auto& grab = borg::declaration_at<0>(children);
+    constexpr auto& walk = borg::declaration_at<1>(children);
     static_assert(std::is_same_v<std::remove_cvref_t<decltype(grab)>::behavior, robot::grab_object>);
     static_assert(std::is_same_v<std::remove_cvref_t<decltype(walk)>::behavior, robot::goto_location>);
     CHECK(grab.name == "grab");

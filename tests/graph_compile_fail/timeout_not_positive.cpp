@@ -8,7 +8,7 @@ struct hand_leaf {
     using params_type = gcf::leaf_params;
     using memory_schema = gcf::memory_schema;
     static constexpr auto postcondition = gcf::leaf::postcondition;
-    static constexpr auto exceptions = boost::hana::make_tuple();
+    static constexpr auto exceptions = borg::declarations();
 // expect: borg: a behavior's timeout must be a positive number of seconds, or borg::no_timeout
 #ifdef BORG_EXPECT_FAILURE
     static constexpr double timeout = 0.0;

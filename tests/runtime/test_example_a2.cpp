@@ -27,8 +27,8 @@ void see(a2_exec& exec, double t, bool holding, rt::location where) {
 }  // namespace
 
 TEST_CASE("example A.2: walk_and_grab grabs the cup, then walks to the kitchen") {
-    static_assert(boost::hana::at_c<0>(rt::walk_and_grab_1_declaration::children).stop_on_exception);
-    static_assert(boost::hana::at_c<1>(rt::walk_and_grab_1_declaration::children).params.location ==
+    static_assert(borg::declaration_at<0>(rt::walk_and_grab_1_declaration::children).stop_on_exception);
+    static_assert(borg::declaration_at<1>(rt::walk_and_grab_1_declaration::children).params.location ==
                   rt::location::kitchen);
     rtt::reset();
     a2_exec exec;

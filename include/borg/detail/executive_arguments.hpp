@@ -14,7 +14,7 @@
 #include <string_view>
 #include <type_traits>
 
-#include <boost/hana/tuple.hpp>
+#include "borg/declaration_list.hpp"
 
 #include "borg/behavior_declaration.hpp"
 #include "borg/concepts/behavior_declaration.hpp"
@@ -197,7 +197,7 @@ struct placeholder_implementation_declaration {
     static constexpr std::string_view name = "(none)";
     using type = placeholder_implementation;
     static constexpr bool children_declared = false;
-    static constexpr auto children = boost::hana::make_tuple();
+    static constexpr auto children = declarations();
 };
 struct placeholder_behavior {
     static constexpr std::string_view name = "(not a behavior)";
@@ -205,7 +205,7 @@ struct placeholder_behavior {
     using params_type = placeholder_params;
     using memory_schema = placeholder_memory_schema;
     static constexpr auto postcondition = expr::named_condition{"False", expr::literal<bool>{false}};
-    static constexpr auto exceptions = boost::hana::make_tuple();
+    static constexpr auto exceptions = declarations();
     static constexpr double timeout = no_timeout;
     static constexpr selector_kind selector = selector_kind::fixed;
     static constexpr reward_kind reward = reward_kind::success;

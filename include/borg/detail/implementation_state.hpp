@@ -7,7 +7,7 @@
 #include <cstddef>
 #include <type_traits>
 
-#include <boost/hana/at.hpp>
+#include "borg/declaration_list.hpp"
 
 #include "borg/detail/child_slots.hpp"
 #include "borg/detail/implementation_hooks.hpp"
@@ -43,9 +43,9 @@ struct implementation_state {
 };
 
 /// The K-th child declaration of implementation I, as a constant: read in
-/// the tick without a call (hana::at_c is evaluated once, at compile time).
+/// the tick without a call.
 template <class I, std::size_t K>
-inline constexpr const auto& child_declaration_v = boost::hana::at_c<K>(children_of<I>());
+inline constexpr const auto& child_declaration_v = declaration_at<K>(children_of<I>());
 
 /// The instance type of the K-th child of implementation I, and its slot in
 /// implementation_state<I>::children. The tick reaches a child by a cast to
@@ -58,7 +58,7 @@ using child_slot_t = child_slot<K, child_instance_t<I, K>>;
 
 /// The K-th exception of behavior B, as a constant.
 template <class B, std::size_t K>
-inline constexpr const auto& exception_v = boost::hana::at_c<K>(B::exceptions);
+inline constexpr const auto& exception_v = declaration_at<K>(B::exceptions);
 
 /// Whether any of a behavior's implementations may have on_start, on_stop,
 /// or children: a step none of them needs is not compiled for the behavior.

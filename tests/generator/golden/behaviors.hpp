@@ -164,6 +164,10 @@ struct close_gripper;
 struct walk_and_grab;
 struct follow_me;
 
+/// Every behavior of behaviors.config, in file order: each behavior names it (config_behaviors), and the
+/// executive finds a graph's behaviors among them.
+using behavior_list = borg::type_list<::golden::goto_location, ::golden::grab_object, ::golden::approach_object, ::golden::close_gripper, ::golden::walk_and_grab, ::golden::follow_me>;
+
 /// Implementation 'goto_location_direct' of behavior 'goto_location'.
 struct goto_location_direct_declaration {
     static constexpr std::string_view name = "goto_location_direct";
@@ -171,7 +175,7 @@ struct goto_location_direct_declaration {
     using type = ::golden::goto_location_direct;
     using behavior = ::golden::goto_location;
     static constexpr bool children_declared = false;
-    static constexpr auto children = boost::hana::make_tuple();
+    static constexpr auto children = borg::declarations();
 };
 
 /// Implementation 'goto_location_waypoints' of behavior 'goto_location'.
@@ -181,7 +185,7 @@ struct goto_location_waypoints_declaration {
     using type = ::golden::goto_location_waypoints;
     using behavior = ::golden::goto_location;
     static constexpr bool children_declared = false;
-    static constexpr auto children = boost::hana::make_tuple();
+    static constexpr auto children = borg::declarations();
 };
 
 /// Drive to a named location.
@@ -190,6 +194,7 @@ struct goto_location {
     static constexpr std::string_view description = "Drive to a named location.";
     using params_type = ::golden::goto_location_params;
     using memory_schema = ::golden::memory_schema;
+    using config_behaviors = ::golden::behavior_list;
     /// The parameters as conditions: self.<parameter>.
     struct self {
         static constexpr auto location = borg::param<"location", &::golden::goto_location_params::location>;
@@ -197,7 +202,7 @@ struct goto_location {
     static constexpr auto postcondition = borg::named_condition{"m.isnow(locations == self.location)",
         borg::isnow((::golden::mem::locations == borg::param<"location", &::golden::goto_location_params::location>)),
         "behaviors.config:24:20"};
-    static constexpr auto exceptions = boost::hana::make_tuple(
+    static constexpr auto exceptions = borg::declarations(
         borg::named_condition{"m.isnow(robot.stalled == true)",
             borg::isnow((::golden::mem::robot_stalled == borg::lit(true))),
             "behaviors.config:25:20"});
@@ -215,7 +220,7 @@ struct approach_object_1_declaration {
     using type = ::golden::approach_object_1;
     using behavior = ::golden::approach_object;
     static constexpr bool children_declared = false;
-    static constexpr auto children = boost::hana::make_tuple();
+    static constexpr auto children = borg::declarations();
 };
 
 /// Drive up to a visible object until it is between the gripper paddles.
@@ -224,6 +229,7 @@ struct approach_object {
     static constexpr std::string_view description = "Drive up to a visible object until it is between the gripper paddles.";
     using params_type = ::golden::approach_object_params;
     using memory_schema = ::golden::memory_schema;
+    using config_behaviors = ::golden::behavior_list;
     /// The parameters as conditions: self.<parameter>.
     struct self {
         static constexpr auto object = borg::param<"object", &::golden::approach_object_params::object>;
@@ -231,7 +237,7 @@ struct approach_object {
     static constexpr auto postcondition = borg::named_condition{"m.isnow(cup.distance <= 0.05)",
         borg::isnow((::golden::mem::cup_distance <= borg::lit(0.05))),
         "behaviors.config:47:18"};
-    static constexpr auto exceptions = boost::hana::make_tuple(
+    static constexpr auto exceptions = borg::declarations(
         borg::named_condition{"m.isnow(cup.visible == false)",
             borg::isnow((::golden::mem::cup_visible == borg::lit(false))),
             "behaviors.config:48:18"});
@@ -249,7 +255,7 @@ struct close_gripper_1_declaration {
     using type = ::golden::close_gripper_1;
     using behavior = ::golden::close_gripper;
     static constexpr bool children_declared = false;
-    static constexpr auto children = boost::hana::make_tuple();
+    static constexpr auto children = borg::declarations();
 };
 
 /// Close the gripper paddles.
@@ -258,13 +264,14 @@ struct close_gripper {
     static constexpr std::string_view description = "Close the gripper paddles.";
     using params_type = ::golden::close_gripper_params;
     using memory_schema = ::golden::memory_schema;
+    using config_behaviors = ::golden::behavior_list;
     /// The parameters as conditions: self.<parameter>.
     struct self {
     };
     static constexpr auto postcondition = borg::named_condition{"m.isnow(cup.holding == true)",
         borg::isnow((::golden::mem::cup_holding == borg::lit(true))),
         "behaviors.config:53:18"};
-    static constexpr auto exceptions = boost::hana::make_tuple();
+    static constexpr auto exceptions = borg::declarations();
     static constexpr double timeout = 5.0;  // seconds
     static constexpr borg::selector_kind selector = borg::selector_kind::interval_estimation;
     static constexpr borg::reward_kind reward = borg::reward_kind::success;
@@ -279,7 +286,7 @@ struct grab_object_1_declaration {
     using type = ::golden::grab_object_1;
     using behavior = ::golden::grab_object;
     static constexpr bool children_declared = true;
-    static constexpr auto children = boost::hana::make_tuple(
+    static constexpr auto children = borg::declarations(
         borg::declare_child<::golden::approach_object>(
             "approach",
             ::golden::approach_object_params{.object = "cup"},
@@ -302,6 +309,7 @@ struct grab_object {
     static constexpr std::string_view description = "Approach the object, open the gripper and close it around the object.";
     using params_type = ::golden::grab_object_params;
     using memory_schema = ::golden::memory_schema;
+    using config_behaviors = ::golden::behavior_list;
     /// The parameters as conditions: self.<parameter>.
     struct self {
         static constexpr auto object = borg::param<"object", &::golden::grab_object_params::object>;
@@ -309,7 +317,7 @@ struct grab_object {
     static constexpr auto postcondition = borg::named_condition{"closegripper.finished()",
         borg::child<"closegripper">.finished(),
         "behaviors.config:33:20"};
-    static constexpr auto exceptions = boost::hana::make_tuple(
+    static constexpr auto exceptions = borg::declarations(
         borg::named_condition{"m.isnow(emptytable == true)",
             borg::isnow((::golden::mem::emptytable == borg::lit(true))),
             "behaviors.config:34:20"});
@@ -327,7 +335,7 @@ struct walk_and_grab_1_declaration {
     using type = ::golden::walk_and_grab_1;
     using behavior = ::golden::walk_and_grab;
     static constexpr bool children_declared = true;
-    static constexpr auto children = boost::hana::make_tuple(
+    static constexpr auto children = borg::declarations(
         borg::declare_child<::golden::grab_object>(
             "grab",
             ::golden::grab_object_params{.object = "cup"},
@@ -350,13 +358,14 @@ struct walk_and_grab {
     static constexpr std::string_view description = "Grab a cup and bring it to the kitchen (the architecture's example A.2).";
     using params_type = ::golden::walk_and_grab_params;
     using memory_schema = ::golden::memory_schema;
+    using config_behaviors = ::golden::behavior_list;
     /// The parameters as conditions: self.<parameter>.
     struct self {
     };
     static constexpr auto postcondition = borg::named_condition{"walk_to_kitchen.finished() and m.wasever(cup.holding == true)",
         (borg::child<"walk_to_kitchen">.finished() && borg::wasever((::golden::mem::cup_holding == borg::lit(true)))),
         "behaviors.config:58:18"};
-    static constexpr auto exceptions = boost::hana::make_tuple(
+    static constexpr auto exceptions = borg::declarations(
         borg::named_condition{"m.isnow(robot.battery < 11.0)",
             borg::isnow((::golden::mem::robot_battery < borg::lit(11.0))),
             "behaviors.config:59:19"});
@@ -374,7 +383,7 @@ struct follow_me_1_declaration {
     using type = ::golden::follow_me_1;
     using behavior = ::golden::follow_me;
     static constexpr bool children_declared = false;
-    static constexpr auto children = boost::hana::make_tuple();
+    static constexpr auto children = borg::declarations();
 };
 
 /// Follow the person in front of the robot until told to stop (example A.1).
@@ -383,13 +392,14 @@ struct follow_me {
     static constexpr std::string_view description = "Follow the person in front of the robot until told to stop (example A.1).";
     using params_type = ::golden::follow_me_params;
     using memory_schema = ::golden::memory_schema;
+    using config_behaviors = ::golden::behavior_list;
     /// The parameters as conditions: self.<parameter>.
     struct self {
     };
     static constexpr auto postcondition = borg::named_condition{"False",
         borg::lit(false),
         "behaviors.config:69:18"};
-    static constexpr auto exceptions = boost::hana::make_tuple(
+    static constexpr auto exceptions = borg::declarations(
         borg::named_condition{"m.isnow(robot.stalled == true)",
             borg::isnow((::golden::mem::robot_stalled == borg::lit(true))),
             "behaviors.config:70:18"});
@@ -411,9 +421,6 @@ struct all_behaviors {
 };
 
 inline constexpr all_behaviors ab{};
-
-/// Every behavior of behaviors.config, in file order.
-using behavior_list = borg::type_list<::golden::goto_location, ::golden::grab_object, ::golden::approach_object, ::golden::close_gripper, ::golden::walk_and_grab, ::golden::follow_me>;
 
 }  // namespace golden
 

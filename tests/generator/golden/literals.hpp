@@ -116,6 +116,10 @@ struct parent_cpp;  // implements parent
 struct leaf;
 struct parent;
 
+/// Every behavior of literals.config, in file order: each behavior names it (config_behaviors), and the
+/// executive finds a graph's behaviors among them.
+using behavior_list = borg::type_list<::golden::leaf, ::golden::parent>;
+
 /// Implementation 'leaf_1' of behavior 'leaf'.
 struct leaf_1_declaration {
     static constexpr std::string_view name = "leaf_1";
@@ -123,7 +127,7 @@ struct leaf_1_declaration {
     using type = ::golden::leaf_1;
     using behavior = ::golden::leaf;
     static constexpr bool children_declared = false;
-    static constexpr auto children = boost::hana::make_tuple();
+    static constexpr auto children = borg::declarations();
 };
 
 struct leaf {
@@ -131,6 +135,7 @@ struct leaf {
     static constexpr std::string_view description = "";
     using params_type = ::golden::leaf_params;
     using memory_schema = ::golden::memory_schema;
+    using config_behaviors = ::golden::behavior_list;
     /// The parameters as conditions: self.<parameter>.
     struct self {
         static constexpr auto limit = borg::param<"limit", &::golden::leaf_params::limit>;
@@ -142,7 +147,7 @@ struct leaf {
     static constexpr auto postcondition = borg::named_condition{"m.isnow(count >= self.limit * 2 + 1) or (flag == True and not (arm.angle < -1.5e-3))",
         (borg::isnow((::golden::mem::count >= ((borg::param<"limit", &::golden::leaf_params::limit> * borg::lit(std::int64_t{2})) + borg::lit(std::int64_t{1})))) || ((::golden::mem::flag == borg::lit(true)) && !((::golden::mem::arm_angle < -(borg::lit(0.0015)))))),
         "literals.config:17:18"};
-    static constexpr auto exceptions = boost::hana::make_tuple(
+    static constexpr auto exceptions = borg::declarations(
         borg::named_condition{"m.wasever(label == 'it\\'s' or label == \"quo\\\"te\")",
             borg::wasever(((::golden::mem::label == borg::lit(std::string_view{"it's"})) || (::golden::mem::label == borg::lit(std::string_view{"quo\"te"})))),
             "literals.config:19:4"},
@@ -169,7 +174,7 @@ struct parent_cpp_declaration {
     using type = ::golden::parent_cpp;
     using behavior = ::golden::parent;
     static constexpr bool children_declared = true;
-    static constexpr auto children = boost::hana::make_tuple(
+    static constexpr auto children = borg::declarations(
         borg::declare_child<::golden::leaf>(
             "first",
             ::golden::leaf_params{.limit = 3, .name = "one", .shade = ::golden::color::dark_green, .gain = 0.5, .on = true},
@@ -192,13 +197,14 @@ struct parent {
     static constexpr std::string_view description = "A parent with two leaves; \"quotes\" and a \\ backslash.";
     using params_type = ::golden::parent_params;
     using memory_schema = ::golden::memory_schema;
+    using config_behaviors = ::golden::behavior_list;
     /// The parameters as conditions: self.<parameter>.
     struct self {
     };
     static constexpr auto postcondition = borg::named_condition{"first.finished() and self.second.is_finished() and not second.failed and first.running == false",
         (((borg::child<"first">.finished() && borg::child<"second">.finished()) && !(borg::child<"second">.failed())) && (borg::child<"first">.running() == borg::lit(false))),
         "literals.config:31:18"};
-    static constexpr auto exceptions = boost::hana::make_tuple();
+    static constexpr auto exceptions = borg::declarations();
     static constexpr double timeout = borg::no_timeout;  // seconds
     static constexpr borg::selector_kind selector = borg::selector_kind::interval_estimation;
     static constexpr borg::reward_kind reward = borg::reward_kind::success;
@@ -213,9 +219,6 @@ struct all_behaviors {
 };
 
 inline constexpr all_behaviors ab{};
-
-/// Every behavior of literals.config, in file order.
-using behavior_list = borg::type_list<::golden::leaf, ::golden::parent>;
 
 }  // namespace golden
 
