@@ -6,7 +6,7 @@ struct gcf::loop_a_1 {
 };
 struct gcf::loop_b_1 {
 // expect: borg graph: a behavior contains itself
-// clang errors: 12 (the containment check reads the value of the class that fails)
+// clang errors: 11 (the containment check reads the value of the class that fails)
 #ifdef BORG_EXPECT_FAILURE
     static constexpr auto children = borg::children(borg::declare_child<gcf::loop_a>("a", {}, borg::always));
 #else

@@ -10,6 +10,7 @@ struct hand_leaf {
     static constexpr auto postcondition = gcf::leaf::postcondition;
     static constexpr auto exceptions = borg::declarations();
 // expect: borg: a behavior's timeout must be a positive number of seconds, or borg::no_timeout
+// clang errors: 3 (the executive, completing the instance types first, reads the size of the class that fails)
 #ifdef BORG_EXPECT_FAILURE
     static constexpr double timeout = 0.0;
 #else
