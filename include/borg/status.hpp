@@ -189,6 +189,11 @@ class failure_list {
     static_assert(N <= 0xFF, "borg: an instance keeps at most 255 failure reasons");
 
 public:
+    /// Empty. User-provided, so that a value-initialized list (an instance's
+    /// reasons_{}, built at each start of its parent) writes its two counts
+    /// and does not first zero the records, which are read only up to size_.
+    constexpr failure_list() noexcept {}
+
     constexpr void clear() noexcept {
         size_ = 0;
         dropped_ = 0;

@@ -34,10 +34,10 @@ struct instances_of<type_list<C...>> {
 template <class I>
 struct implementation_state {
     using declaration = I;
-    // An aggregate, without a constructor of its own to compile per
-    // implementation: implementation_storage::build makes it with `{}`, member by member,
-    // rather than value-initializing it (which would first zero all of its
-    // bytes, the whole subtree of instances below it, at every start).
+    // No constructor of its own to compile per implementation:
+    // implementation_storage::build default-initializes it, which runs these
+    // initializers member by member (value-initializing it, or `{}`, would
+    // first zero all of its bytes, the storage below every child, at every start).
     typename I::type implementation{};
     typename instances_of<child_behaviors_t<I>>::type children{};
 };

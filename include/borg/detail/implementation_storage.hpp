@@ -11,7 +11,7 @@
 // per behavior, and each function of it would be compiled a thousand times.
 //
 //   detail::implementation_storage<Trivial, S0, S1> s;   // room for an S0 or an S1
-//   s.build<1>();       // an S1, value-initialized member by member (none was alive)
+//   s.build<1>();       // an S1, default-initialized: each member from its initializer (none was alive)
 //   s.at<1>();          // the S1 alive
 //   s.destroy();        // destroys it (only when Trivial is false: else there is nothing to run)
 #pragma once
@@ -47,12 +47,15 @@ struct implementation_storage {
         return *__builtin_launder(reinterpret_cast<const type<K>*>(bytes));
     }
 
-    /// Builds the K-th state where none is alive: `{}`, so that an aggregate
-    /// (an implementation_state) is initialized member by member rather than
-    /// first zeroed whole, with the subtree of instances inside it.
+    /// Builds the K-th state where none is alive, default-initialized: an
+    /// implementation_state runs its members' initializers (the user's
+    /// object value-initialized, each child's instance its constructor).
+    /// Not `{}`: for an aggregate g++ then zeroes the whole object first,
+    /// the storage of every child's implementation with it (872 bytes at
+    /// each start of walk_and_grab).
     template <std::size_t K>
     type<K>& build() {
-        return *::new (static_cast<void*>(bytes)) type<K>{};
+        return *::new (static_cast<void*>(bytes)) type<K>;
     }
 
     // No initializer: the bytes are left alone until a run builds its state.

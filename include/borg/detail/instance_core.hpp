@@ -240,11 +240,12 @@ protected:
     /// implementation's storage freed.
     template <class RT>
     BORG_COLD void end_run(RT& rt, behavior_access<RT> b, run_end how, std::string_view why) {
-        if (b.steps->stop_children != nullptr)
-            b.steps->stop_children(*this, rt,
-                                   how == run_end::finished  ? "its parent finished"
-                                   : how == run_end::stopped ? "its parent stopped"
-                                                             : "its parent tries another implementation");
+        if (b.steps->stop_children != nullptr) {
+            // string_views, not char pointers: no strlen at each end
+            static constexpr std::string_view finished = "its parent finished", stopped = "its parent stopped",
+                                              retried = "its parent tries another implementation";
+            b.steps->stop_children(*this, rt, how == run_end::finished ? finished : how == run_end::stopped ? stopped : retried);
+        }
         if (how != run_end::finished && b.steps->on_stop != nullptr) b.steps->on_stop(*this, rt);
         if (how == run_end::finished) status_ = status::finished;
         if (how == run_end::stopped) status_ = status::stopped;

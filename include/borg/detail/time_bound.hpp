@@ -60,6 +60,20 @@ BORG_COLD constexpr seconds last_within_search(seconds stamp, seconds span) noex
     return from_ordered_bits(lo);
 }
 
+/// last_within for a stamp from 0 to span (a clock that starts at 0): the
+/// answer is a double or two from the rounded sum u = stamp + span (u is at
+/// least span, so a step of one double at u moves x - stamp by about as
+/// much as span's own spacing), found by stepping from u; other stamps go
+/// to the search.
+BORG_COLD constexpr seconds last_within_near(seconds stamp, seconds span) noexcept {
+    if (!(stamp >= 0) || !(span > 0) || !(span < std::numeric_limits<double>::infinity()))
+        return last_within_search(stamp, span);
+    double t = stamp + span;
+    while (!(t - stamp <= span)) t = next_down(t);
+    while (next_up(t) - stamp <= span) t = next_up(t);
+    return t;
+}
+
 /// The largest double t with t - stamp <= span (span positive and finite),
 /// so that `now <= last_within(stamp, span)` is `now - stamp <= span`. NaN,
 /// which no time reaches, when stamp is NaN or -infinity (nothing passes).
@@ -74,7 +88,7 @@ BORG_INLINE constexpr seconds last_within(seconds stamp, seconds span) noexcept 
         const double u = stamp + span;
         return u - stamp <= span ? u : std::bit_cast<double>(std::bit_cast<std::uint64_t>(u) - 1);
     }
-    return last_within_search(stamp, span);
+    return last_within_near(stamp, span);
 }
 
 }  // namespace borg::detail
