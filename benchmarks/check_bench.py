@@ -3,9 +3,11 @@
 
     check_bench.py BORG_BENCH --sizes 10 100 1000 [--counted]
 
-Every benchmark borg-bench is meant to have must be there, none may have
-failed, every borg benchmark must report allocs_per_tick (and, with
---counted, 0 of them), and each scaling benchmark must run N instances.
+Every benchmark borg-bench is meant to have must be there (borg, the
+same-semantics baseline and the bare one, for walk_and_grab and each
+scaling N), none may have failed, every borg benchmark must report
+allocs_per_tick (and, with --counted, 0 of them), and each scaling
+benchmark must run N instances.
 """
 import argparse
 import json
@@ -19,17 +21,21 @@ def main():
     ap.add_argument("--sizes", type=int, nargs="+", required=True)
     ap.add_argument("--counted", action="store_true", help="allocations are counted: require 0 per tick")
     a = ap.parse_args()
-    out = subprocess.run([a.bench, "--benchmark_format=json", "--benchmark_min_time=0.01"],
-                         capture_output=True, text=True)
+    try:
+        out = subprocess.run([a.bench, "--benchmark_format=json", "--benchmark_min_time=0.01"],
+                             capture_output=True, text=True)
+    except OSError as e:
+        sys.exit(f"check_bench: cannot run {a.bench}: {e.strerror}")
     if out.returncode != 0:
         sys.exit(f"check_bench: {a.bench} exited with {out.returncode}:\n{out.stderr}")
     try:
         rows = {b["name"]: b for b in json.loads(out.stdout)["benchmarks"]}
     except (ValueError, KeyError) as e:
         sys.exit(f"check_bench: {a.bench} did not print benchmark JSON ({e}):\n{out.stdout[:2000]}")
-    expected = ["BM_tick_walk_and_grab_borg", "BM_tick_walk_and_grab_handwritten"]
+    kinds = ("borg", "same_semantics", "bare")
+    expected = [f"BM_tick_walk_and_grab_{k}" for k in kinds]
     for n in a.sizes:
-        expected += [f"BM_tick_scaling_borg/{n}", f"BM_tick_scaling_handwritten/{n}"]
+        expected += [f"BM_tick_scaling_{k}/{n}" for k in kinds]
     problems = []
     for name in expected:
         b = rows.get(name)

@@ -1,15 +1,17 @@
 // borg-bench: the tick of the architecture's walk_and_grab graph, borg
-// against the same logic written by hand, in steady state while running
-// (grab_object's approach is under way; memory values change every few
-// ticks), with the heap allocations per tick counted.
+// against the same graph written by hand twice (benchmarks/baselines/: the
+// same semantics as fast as plain C++ gets it, and the bare if-chain), in
+// steady state while running (grab_object's approach is under way; memory
+// values change every few ticks), with borg's heap allocations per tick
+// counted.
 //
 //   borg-bench [--benchmark_format=json] [--benchmark_filter=...]
 #include <benchmark/benchmark.h>
 
 #include <cstdint>
-#include <limits>
 
 #include "behaviors.hpp"
+#include "baselines/walk_and_grab.hpp"
 #include "allocation_count.hpp"
 #ifdef BORG_COUNT_ALLOCATIONS
 #include "counting_allocator.hpp"  // the allocator itself, for all of borg-bench
@@ -89,139 +91,80 @@ void BM_tick_walk_and_grab_borg(benchmark::State& state) {
 BENCHMARK(BM_tick_walk_and_grab_borg);
 
 // ------------------------------------------------------------ by hand
+// The two baselines of benchmarks/baselines/walk_and_grab.hpp, driven as
+// borg's executive is above: one object at namespace scope for every run,
+// its clock going on across runs, started at each run and stopped after
+// it; perception writes the same values at the same ticks, through each
+// baseline's own write functions; the implementations' update is the same
+// code as borg's (approach_object_1, goto_location's).
 
-/// The same graph written by hand: structs, bools and if chains; freshness
-/// and the never-written rule kept, so that both do the same work.
-struct fact_b {
-    bool value = false;
-    double at = -std::numeric_limits<double>::infinity();
-    bool written = false;
-};
-struct fact_d {
-    double value = 0;
-    double at = -std::numeric_limits<double>::infinity();
-    bool written = false;
-};
-struct hand_memory {
-    fact_b cup_visible, cup_holding, emptytable, stalled;
-    fact_d cup_distance, battery;
-    bool holding_was_true = false;  // m.wasever(cup.holding == true)
-    double now = 0;
-    static bool fresh(double at, double now, double f) { return now - at <= f; }
-};
-
-enum class st : std::uint8_t { idle, running, finished, stopped };
-
-struct hand_graph {
-    // walk_and_grab and its children grab (approach, closegripper) and walk_to_kitchen.
-    st root = st::idle, grab = st::idle, approach = st::idle, closegripper = st::idle, walk = st::idle;
-    bool root_failed = false, grab_failed = false, approach_failed = false, close_failed = false, walk_failed = false;
-    double root_t = 0, grab_t = 0, approach_t = 0, close_t = 0, walk_t = 0;
+/// The implementations' update, as borg's above.
+struct bench_user_code {
     double commanded = 0;
-
-    void tick(const hand_memory& m) {
-        const double now = m.now;
-        if (root != st::running) return;
-        // walk_and_grab: postcondition walk_to_kitchen.finished() and m.wasever(cup.holding == true)
-        if (walk == st::finished && m.holding_was_true) {
-            root = st::finished;
-            return;
-        }
-        // exception m.isnow(robot.battery < 11.0)
-        if (m.battery.written && hand_memory::fresh(m.battery.at, now, 5.0) && m.battery.value < 11.0) root_failed = true;
-        // child grab: precondition m.isnow(cup.visible == true)
-        if (grab == st::idle && m.cup_visible.written && hand_memory::fresh(m.cup_visible.at, now, 0.5) &&
-            m.cup_visible.value) {
-            grab = st::running;
-            grab_t = now;
-        }
-        if (grab == st::running) tick_grab(m);
-        // child walk_to_kitchen: precondition grab.is_finished()
-        if (walk == st::idle && grab == st::finished) {
-            walk = st::running;
-            walk_t = now;
-        }
-        if (walk == st::running) {
-            // goto_location: postcondition m.isnow(locations == self.location) (never written here)
-            if (now - walk_t > 60.0) walk_failed = true;
-            if (m.stalled.written && hand_memory::fresh(m.stalled.at, now, 0.3) && m.stalled.value) walk_failed = true;
-        }
+    void approach_update(double elapsed) {
+        commanded = elapsed * 0.1;
+        benchmark::DoNotOptimize(commanded);
     }
-
-    void tick_grab(const hand_memory& m) {
-        const double now = m.now;
-        // postcondition closegripper.finished()
-        if (closegripper == st::finished) {
-            grab = st::finished;
-            if (approach == st::running) approach = st::stopped;
-            return;
-        }
-        if (now - grab_t > 30.0) grab_failed = true;
-        // exception m.isnow(emptytable == true), stop_on_exception
-        if (m.emptytable.written && hand_memory::fresh(m.emptytable.at, now, 5.0) && m.emptytable.value) {
-            grab_failed = true;
-            approach = approach == st::running ? st::stopped : approach;
-            grab = st::stopped;
-            return;
-        }
-        // child approach: precondition m.isnow(cup.visible == true)
-        if (approach == st::idle && m.cup_visible.written && hand_memory::fresh(m.cup_visible.at, now, 0.5) &&
-            m.cup_visible.value) {
-            approach = st::running;
-            approach_t = now;
-        }
-        if (approach == st::running) {
-            // postcondition m.isnow(cup.distance <= 0.05); exception m.isnow(cup.visible == false); timeout 20
-            if (m.cup_distance.written && hand_memory::fresh(m.cup_distance.at, now, 0.5) &&
-                m.cup_distance.value <= 0.05) {
-                approach = st::finished;
-            } else {
-                if (now - approach_t > 20.0) approach_failed = true;
-                if (m.cup_visible.written && hand_memory::fresh(m.cup_visible.at, now, 0.5) && !m.cup_visible.value)
-                    approach_failed = true;
-                commanded = (now - approach_t) * 0.1;
-                benchmark::DoNotOptimize(commanded);
-            }
-        }
-        // child closegripper: precondition approach.finished()
-        if (closegripper == st::idle && approach == st::finished) {
-            closegripper = st::running;
-            close_t = now;
-        }
-        if (closegripper == st::running && m.cup_holding.written && hand_memory::fresh(m.cup_holding.at, now, 5.0) &&
-            m.cup_holding.value)
-            closegripper = st::finished;
-    }
+    void goto_update(const borg_baselines::location& target) { benchmark::DoNotOptimize(target); }
 };
 
-void BM_tick_walk_and_grab_handwritten(benchmark::State& state) {
-    hand_memory m;
-    hand_graph g;
-    g.root = st::running;
+borg_baselines::walk_and_grab_same_semantics<bench_user_code> same_semantics_graph;
+double same_semantics_clock = 0;
+
+/// borg's semantics exactly (tests/baselines checks it against the executive).
+void BM_tick_walk_and_grab_same_semantics(benchmark::State& state) {
+    auto& g = same_semantics_graph;
+    double& t = same_semantics_clock;
+    g.start();
     std::uint64_t i = 0;
-    double t = 0;
-    const std::size_t allocs_before = borg_test::allocations();
     for (auto _ : state) {
         if (i % 4 == 0) {
             const percept p = percept_at(i);
-            m.cup_visible = {p.visible, t, true};
-            m.cup_distance = {p.distance, t, true};
-            m.cup_holding = {false, t, true};
-            m.emptytable = {false, t, true};
-            m.battery = {p.battery, t, true};
-            m.stalled = {p.stalled, t, true};
+            g.write_cup_visible(p.visible, t);
+            g.write_cup_distance(p.distance, t);
+            g.write_cup_holding(false, t);
+            g.write_emptytable(false, t);
+            g.write_robot_battery(p.battery, t);
+            g.write_robot_stalled(p.stalled, t);
         }
-        m.now = t;
-        g.tick(m);
-        benchmark::DoNotOptimize(g);
+        g.tick(t);
         t += 0.01;
         ++i;
     }
-    if (g.root != st::running) state.SkipWithError("the graph stopped running");
-    state.counters["allocs_per_tick"] = benchmark::Counter(
-        static_cast<double>(borg_test::allocations() - allocs_before) / static_cast<double>(i ? i : 1));
+    if (g.status_of(borg_baselines::instance::walk_and_grab) != borg_baselines::status::running)
+        state.SkipWithError("the graph stopped running");
+    g.stop();
 }
-BENCHMARK(BM_tick_walk_and_grab_handwritten);
+BENCHMARK(BM_tick_walk_and_grab_same_semantics);
+
+borg_baselines::walk_and_grab_bare<bench_user_code> bare_graph;
+double bare_clock = 0;
+
+/// The first if-chain: raw values, no freshness, no time stamps.
+void BM_tick_walk_and_grab_bare(benchmark::State& state) {
+    auto& g = bare_graph;
+    double& t = bare_clock;
+    g.start();
+    std::uint64_t i = 0;
+    for (auto _ : state) {
+        if (i % 4 == 0) {
+            const percept p = percept_at(i);
+            g.write_cup_visible(p.visible);
+            g.write_cup_distance(p.distance);
+            g.write_cup_holding(false);
+            g.write_emptytable(false);
+            g.write_robot_battery(p.battery);
+            g.write_robot_stalled(p.stalled);
+        }
+        g.tick(t);
+        t += 0.01;
+        ++i;
+    }
+    if (g.status_of(borg_baselines::instance::walk_and_grab) != borg_baselines::status::running)
+        state.SkipWithError("the graph stopped running");
+    g.stop();
+}
+BENCHMARK(BM_tick_walk_and_grab_bare);
 
 }  // namespace
 
