@@ -12,6 +12,7 @@
 
 #include "behaviors.hpp"
 #include "baselines/walk_and_grab.hpp"
+#include "walk_and_grab_workload.hpp"
 #include "allocation_count.hpp"
 #ifdef BORG_COUNT_ALLOCATIONS
 #include "counting_allocator.hpp"  // the allocator itself, for all of borg-bench
@@ -21,38 +22,9 @@
 
 // ------------------------------------------------------------ borg
 
-// Implementations that keep the graph running: the approach never ends.
-struct robot::goto_location_direct {
-    void update(auto& ctx) { benchmark::DoNotOptimize(ctx.params().location); }
-};
-struct robot::goto_location_waypoints {
-    void update(auto& ctx) { benchmark::DoNotOptimize(ctx.params().location); }
-};
-struct robot::grab_object_1 {};
-struct robot::approach_object_1 {
-    double commanded = 0;
-    void update(auto& ctx) {
-        commanded = ctx.elapsed() * 0.1;
-        benchmark::DoNotOptimize(commanded);
-    }
-};
-struct robot::close_gripper_1 {};
-struct robot::walk_and_grab_1 {};
-struct robot::follow_me_1 {};
-
 namespace {
 
-/// What perception reports at tick i: the cup visible, 0.5 m away and
-/// creeping closer, the battery draining slowly; values change every few ticks.
-struct percept {
-    bool visible;
-    double distance;
-    double battery;
-    bool stalled;
-};
-constexpr percept percept_at(std::uint64_t i) noexcept {
-    return {true, 0.5 + static_cast<double>(i % 8) * 0.01, 12.6 - static_cast<double>(i % 1000) * 1e-4, (i % 97) == 0};
-}
+using borg_workload::percept_at;
 
 // One executive for every run of the benchmark, its clock going on across
 // runs as a robot's would. At namespace scope, not a function's static: g++
@@ -71,13 +43,7 @@ void BM_tick_walk_and_grab_borg(benchmark::State& state) {
     const std::size_t allocs_before = borg_test::allocations();
     for (auto _ : state) {
         if (i % 4 == 0) {  // perception writes every 4 ticks (40 ms at 10 Hz would be every tick; this is harsher on latches)
-            const percept p = percept_at(i);
-            m.write(robot::mem::cup_visible, p.visible, t);
-            m.write(robot::mem::cup_distance, p.distance, t);
-            m.write(robot::mem::cup_holding, false, t);
-            m.write(robot::mem::emptytable, false, t);
-            m.write(robot::mem::robot_battery, p.battery, t);
-            m.write(robot::mem::robot_stalled, p.stalled, t);
+            borg_workload::write_percept(m, percept_at(i), t);
         }
         exec.tick(t);
         t += 0.01;
@@ -98,15 +64,7 @@ BENCHMARK(BM_tick_walk_and_grab_borg);
 // baseline's own write functions; the implementations' update is the same
 // code as borg's (approach_object_1, goto_location's).
 
-/// The implementations' update, as borg's above.
-struct bench_user_code {
-    double commanded = 0;
-    void approach_update(double elapsed) {
-        commanded = elapsed * 0.1;
-        benchmark::DoNotOptimize(commanded);
-    }
-    void goto_update(const borg_baselines::location& target) { benchmark::DoNotOptimize(target); }
-};
+using bench_user_code = borg_workload::baseline_user_code;  // the implementations' update, as borg's
 
 borg_baselines::walk_and_grab_same_semantics<bench_user_code> same_semantics_graph;
 double same_semantics_clock = 0;
@@ -119,13 +77,7 @@ void BM_tick_walk_and_grab_same_semantics(benchmark::State& state) {
     std::uint64_t i = 0;
     for (auto _ : state) {
         if (i % 4 == 0) {
-            const percept p = percept_at(i);
-            g.write_cup_visible(p.visible, t);
-            g.write_cup_distance(p.distance, t);
-            g.write_cup_holding(false, t);
-            g.write_emptytable(false, t);
-            g.write_robot_battery(p.battery, t);
-            g.write_robot_stalled(p.stalled, t);
+            borg_workload::write_percept_same_semantics(g, percept_at(i), t);
         }
         g.tick(t);
         t += 0.01;
@@ -148,13 +100,7 @@ void BM_tick_walk_and_grab_bare(benchmark::State& state) {
     std::uint64_t i = 0;
     for (auto _ : state) {
         if (i % 4 == 0) {
-            const percept p = percept_at(i);
-            g.write_cup_visible(p.visible);
-            g.write_cup_distance(p.distance);
-            g.write_cup_holding(false);
-            g.write_emptytable(false);
-            g.write_robot_battery(p.battery);
-            g.write_robot_stalled(p.stalled);
+            borg_workload::write_percept_bare(g, percept_at(i));
         }
         g.tick(t);
         t += 0.01;

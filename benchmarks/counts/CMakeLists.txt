@@ -11,6 +11,7 @@ if(BORG_HAVE_CALLGRIND_H)
   add_executable(borg-counts counts.cpp)
   borg_generate(TARGET borg-counts CONFIG ${PROJECT_SOURCE_DIR}/config/behaviors.config NAMESPACE robot)
   target_compile_options(borg-counts PRIVATE ${BORG_WARNINGS})
+  target_include_directories(borg-counts PRIVATE ${PROJECT_SOURCE_DIR}/benchmarks)  # walk_and_grab_workload.hpp
   # every symbol bound at load time: no lazy binding in a counted region
   target_link_options(borg-counts PRIVATE -Wl,-z,now)
 endif()

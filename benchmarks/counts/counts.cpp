@@ -33,43 +33,9 @@
 #include <string_view>
 
 #include "behaviors.hpp"
+#include "walk_and_grab_workload.hpp"
 
 #include <borg/executive.hpp>
-
-namespace {
-
-/// Keeps a value alive for the optimizer without emitting code (as
-/// borg-bench's benchmark::DoNotOptimize does).
-template <class T>
-inline void keep(const T& value) {
-    __asm__ volatile("" : : "r,m"(value) : "memory");
-}
-template <class T>
-inline void keep(T& value) {
-    __asm__ volatile("" : "+r,m"(value) : : "memory");
-}
-
-}  // namespace
-
-// Implementations that keep the graph running, as in borg-bench: the
-// approach never ends by itself.
-struct robot::goto_location_direct {
-    void update(auto& ctx) { keep(ctx.params().location); }
-};
-struct robot::goto_location_waypoints {
-    void update(auto& ctx) { keep(ctx.params().location); }
-};
-struct robot::grab_object_1 {};
-struct robot::approach_object_1 {
-    double commanded = 0;
-    void update(auto& ctx) {
-        commanded = ctx.elapsed() * 0.1;
-        keep(commanded);
-    }
-};
-struct robot::close_gripper_1 {};
-struct robot::walk_and_grab_1 {};
-struct robot::follow_me_1 {};
 
 namespace {
 
@@ -80,19 +46,8 @@ using executive_type = borg::executive<robot::walk_and_grab>;
 /// timeout fires in a measured tick.
 constexpr double dt = 0.001;
 
-/// What perception reports: borg-bench's values at tick i (the cup
-/// visible, 0.5 m away and creeping closer, the battery draining slowly).
-struct percept {
-    bool visible;
-    double distance;
-    bool holding;
-    double battery;
-    bool stalled;
-};
-constexpr percept percept_at(std::uint64_t i) noexcept {
-    return {true, 0.5 + static_cast<double>(i % 8) * 0.01, false, 12.6 - static_cast<double>(i % 1000) * 1e-4,
-            (i % 97) == 0};
-}
+using borg_workload::percept;  // borg-bench's workload (benchmarks/walk_and_grab_workload.hpp)
+using borg_workload::percept_at;
 
 // ------------------------------------------------------------ regions
 
@@ -155,13 +110,7 @@ double now = 0;
 [[gnu::noinline]] void step() {
     auto& m = exec->memory();
     if (writes) {
-        const percept p = current;
-        m.write(robot::mem::cup_visible, p.visible, now);
-        m.write(robot::mem::cup_distance, p.distance, now);
-        m.write(robot::mem::cup_holding, p.holding, now);
-        m.write(robot::mem::emptytable, false, now);
-        m.write(robot::mem::robot_battery, p.battery, now);
-        m.write(robot::mem::robot_stalled, p.stalled, now);
+        borg_workload::write_percept(m, current, now);
     }
     exec->tick(now);
     now += dt;
@@ -181,13 +130,7 @@ constexpr std::uint64_t steady_loop_ticks = 10000;
     std::uint64_t i = loop_i;
     for (std::uint64_t k = 0; k < steady_loop_ticks; ++k) {
         if (i % 4 == 0) {
-            const percept p = percept_at(i);
-            m.write(robot::mem::cup_visible, p.visible, t);
-            m.write(robot::mem::cup_distance, p.distance, t);
-            m.write(robot::mem::cup_holding, false, t);
-            m.write(robot::mem::emptytable, false, t);
-            m.write(robot::mem::robot_battery, p.battery, t);
-            m.write(robot::mem::robot_stalled, p.stalled, t);
+            borg_workload::write_percept(m, percept_at(i), t);
         }
         e.tick(t);
         t += dt;

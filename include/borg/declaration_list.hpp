@@ -19,6 +19,8 @@
 #include <cstddef>
 #include <utility>
 
+#include "borg/detail/in_order.hpp"
+
 namespace borg {
 
 namespace detail {
@@ -46,10 +48,7 @@ struct declaration_list : detail::declaration_items<std::index_sequence_for<T...
     /// f(d) for each declaration d, in order.
     template <class F>
     constexpr void for_each(F&& f) const {
-        apply([&](const auto&... d) {
-            const int in_order[] = {0, (f(d), 0)...};  // not a fold: clang nests one level per element
-            (void)in_order;
-        });
+        apply([&](const auto&... d) { detail::in_order{(f(d), 0)...}; });  // not a fold: borg/detail/in_order.hpp
     }
 
 private:

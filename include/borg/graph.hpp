@@ -267,36 +267,39 @@ constexpr bool graph_can_run() {
         return containment_check<Root>::value;  // before the walk: it recurses through the graph
     }
 }
-template <class Root>
-struct graph_lists {
-    using walk = walk_from<Root>;
-    using first_seen = decltype(first_seen_types<walk>(std::make_index_sequence<walk::value.reached>{}));
-    using below_first = decltype(below_first_types<walk>(std::make_index_sequence<walk::value.reached>{}));
-};
-struct no_graph_lists {
-    using first_seen = void;
-    using below_first = type_list<>;
-};
 }  // namespace detail
 
 /// True, or a build error naming the cycle (or the child of another config).
 template <class Root>
 inline constexpr bool graph_is_acyclic_v = detail::graph_can_run<Root>();
 
+namespace detail {
+template <class Root>
+struct graph_lists {
+    using walk = walk_from<Root>;
+    using first_seen = decltype(first_seen_types<walk>(std::make_index_sequence<walk::value.reached>{}));
+    using below_first = decltype(below_first_types<walk>(std::make_index_sequence<walk::value.reached>{}));
+};
+/// A graph with a cycle (a build error named by graph_is_acyclic_v): Root alone.
+template <class Root>
+struct no_graph_lists {
+    using first_seen = type_list<Root>;
+    using below_first = type_list<>;
+};
+template <class Root>
+using graph_lists_t = std::conditional_t<graph_is_acyclic_v<Root>, graph_lists<Root>, no_graph_lists<Root>>;
+}  // namespace detail
+
 /// Root and every behavior below it, each once (root first). For a graph
 /// with a cycle (a build error named by graph_is_acyclic_v), Root alone.
 template <class Root>
-using behaviors_in_graph_t = std::conditional_t<graph_is_acyclic_v<Root>,
-                                                typename std::conditional_t<graph_is_acyclic_v<Root>, detail::graph_lists<Root>,
-                                                                            detail::no_graph_lists>::first_seen,
-                                                type_list<Root>>;
+using behaviors_in_graph_t = typename detail::graph_lists_t<Root>::first_seen;
 
 /// The same behaviors, each after every behavior below it (empty for a
 /// graph with a cycle): the order in which the executive completes their
 /// instance types.
 template <class Root>
-using behaviors_below_first_t =
-    typename std::conditional_t<graph_is_acyclic_v<Root>, detail::graph_lists<Root>, detail::no_graph_lists>::below_first;
+using behaviors_below_first_t = typename detail::graph_lists_t<Root>::below_first;
 
 // ---------------------------------------------------------------- latches
 

@@ -5,8 +5,6 @@
 //   walk_and_grab_loops borg|same|bare K
 //
 // PERIOD: perception every PERIOD ticks (4, as in borg-bench).
-#include <benchmark/benchmark.h>  // DoNotOptimize, as in borg-bench's implementations
-
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +12,7 @@
 
 #include "baselines/walk_and_grab.hpp"
 #include "behaviors.hpp"
+#include "walk_and_grab_workload.hpp"
 
 #include <borg/executive.hpp>
 
@@ -21,44 +20,9 @@
 #define PERIOD 4
 #endif
 
-struct robot::goto_location_direct {
-    void update(auto& ctx) { benchmark::DoNotOptimize(ctx.params().location); }
-};
-struct robot::goto_location_waypoints {
-    void update(auto& ctx) { benchmark::DoNotOptimize(ctx.params().location); }
-};
-struct robot::grab_object_1 {};
-struct robot::approach_object_1 {
-    double commanded = 0;
-    void update(auto& ctx) {
-        commanded = ctx.elapsed() * 0.1;
-        benchmark::DoNotOptimize(commanded);
-    }
-};
-struct robot::close_gripper_1 {};
-struct robot::walk_and_grab_1 {};
-struct robot::follow_me_1 {};
-
 namespace {
-
-struct percept {
-    bool visible;
-    double distance;
-    double battery;
-    bool stalled;
-};
-constexpr percept percept_at(std::uint64_t i) noexcept {
-    return {true, 0.5 + static_cast<double>(i % 8) * 0.01, 12.6 - static_cast<double>(i % 1000) * 1e-4, (i % 97) == 0};
-}
-struct bench_user_code {
-    double commanded = 0;
-    void approach_update(double elapsed) {
-        commanded = elapsed * 0.1;
-        benchmark::DoNotOptimize(commanded);
-    }
-    void goto_update(const borg_baselines::location& target) { benchmark::DoNotOptimize(target); }
-};
-
+using borg_workload::percept_at;
+using bench_user_code = borg_workload::baseline_user_code;  // the implementations' update, as borg's
 }  // namespace
 
 borg::executive<robot::walk_and_grab> walk_and_grab_exec;
@@ -73,13 +37,7 @@ __attribute__((noinline)) void run_borg(std::uint64_t ticks) {
     exec.start({});
     for (std::uint64_t i = 0; i < ticks; ++i) {
         if (i % PERIOD == 0) {
-            const percept p = percept_at(i);
-            m.write(robot::mem::cup_visible, p.visible, t);
-            m.write(robot::mem::cup_distance, p.distance, t);
-            m.write(robot::mem::cup_holding, false, t);
-            m.write(robot::mem::emptytable, false, t);
-            m.write(robot::mem::robot_battery, p.battery, t);
-            m.write(robot::mem::robot_stalled, p.stalled, t);
+            borg_workload::write_percept(m, percept_at(i), t);
         }
         exec.tick(t);
         t += 0.01;
@@ -94,13 +52,7 @@ __attribute__((noinline)) void run_same(std::uint64_t ticks) {
     g.start();
     for (std::uint64_t i = 0; i < ticks; ++i) {
         if (i % PERIOD == 0) {
-            const percept p = percept_at(i);
-            g.write_cup_visible(p.visible, t);
-            g.write_cup_distance(p.distance, t);
-            g.write_cup_holding(false, t);
-            g.write_emptytable(false, t);
-            g.write_robot_battery(p.battery, t);
-            g.write_robot_stalled(p.stalled, t);
+            borg_workload::write_percept_same_semantics(g, percept_at(i), t);
         }
         g.tick(t);
         t += 0.01;
@@ -116,13 +68,7 @@ __attribute__((noinline)) void run_bare(std::uint64_t ticks) {
     g.start();
     for (std::uint64_t i = 0; i < ticks; ++i) {
         if (i % PERIOD == 0) {
-            const percept p = percept_at(i);
-            g.write_cup_visible(p.visible);
-            g.write_cup_distance(p.distance);
-            g.write_cup_holding(false);
-            g.write_emptytable(false);
-            g.write_robot_battery(p.battery);
-            g.write_robot_stalled(p.stalled);
+            borg_workload::write_percept_bare(g, percept_at(i));
         }
         g.tick(t);
         t += 0.01;

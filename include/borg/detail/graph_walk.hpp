@@ -22,27 +22,6 @@
 
 namespace borg::detail {
 
-/// The position of T among the types of an indexed list (type_index), or
-/// `absent` when T is not one of them: a derived-to-base conversion is a
-/// better match than the conversion to const void*.
-inline constexpr std::size_t absent = static_cast<std::size_t>(-1);
-template <class T, std::size_t I>
-std::integral_constant<std::size_t, I> position_among(const indexed_type<I, T>*);
-template <class T>
-std::integral_constant<std::size_t, absent> position_among(const void*);
-
-template <class List>
-struct indexed;
-template <class... Ts>
-struct indexed<type_list<Ts...>> {
-    using type = type_index<std::index_sequence_for<Ts...>, Ts...>;
-};
-
-/// The position of T in Universe, or absent.
-template <class Universe, class T>
-inline constexpr std::size_t position_in_v =
-    decltype(position_among<T>(static_cast<const typename indexed<Universe>::type*>(nullptr)))::value;
-
 /// A child of one of a behavior's implementations: which implementation
 /// (its position in the behavior's list) and the child's behavior (its
 /// position in the universe, or absent).

@@ -1,6 +1,6 @@
 // borg/detail/type_list_operations.hpp - the few operations on borg::type_list
 // that borg's metaprograms need (type_at_t, list_contains_v, concat_t,
-// list_union_t, merge_distinct_t, index_of_v, for_each_type).
+// list_union_t, merge_distinct_t, position_in_v, index_of_v, for_each_type).
 //
 // None of them recurses once per element: a graph of a thousand behaviors
 // gives lists of a thousand types, and an operation that instantiates one
@@ -148,14 +148,21 @@ struct merge_distinct<type_list<A...>, type_list<B...>, Rest...> {
     using type = typename merge_distinct<decltype(type_list<A...>{} + kept{}), Rest...>::type;
 };
 
+/// The position of T among the types of an indexed list (type_index), or
+/// `absent` when T is not one of them: a derived-to-base conversion is a
+/// better match than the conversion to const void*.
+inline constexpr std::size_t absent = static_cast<std::size_t>(-1);
+template <class T, std::size_t I>
+std::integral_constant<std::size_t, I> position_among(const indexed_type<I, T>*);
+template <class T>
+std::integral_constant<std::size_t, absent> position_among(const void*);
+
 template <class List, class T>
-struct index_of;
+struct position_in;
 template <class... Ts, class T>
-struct index_of<type_list<Ts...>, T> {
-    template <std::size_t I>
-    static std::integral_constant<std::size_t, I> position(const indexed_type<I, T>*);
+struct position_in<type_list<Ts...>, T> {
     static constexpr std::size_t value =
-        decltype(position(static_cast<const type_index<std::index_sequence_for<Ts...>, Ts...>*>(nullptr)))::value;
+        decltype(position_among<T>(static_cast<const type_index<std::index_sequence_for<Ts...>, Ts...>*>(nullptr)))::value;
 };
 
 /// The I-th type of List.
@@ -190,9 +197,18 @@ constexpr void for_each_type(type_list<T...>, F&& f) {
     }
 }
 
+/// The position of T in List, whose types are distinct, or absent.
+template <class List, class T>
+inline constexpr std::size_t position_in_v = position_in<List, T>::value;
+
 /// The position of T in List, whose types are distinct (a build error if T
 /// is not in it).
 template <class List, class T>
-inline constexpr std::size_t index_of_v = index_of<List, T>::value;
+constexpr std::size_t index_of_present() noexcept {
+    static_assert(position_in_v<List, T> != absent, "borg type_list: the type is not in the list");
+    return position_in_v<List, T>;
+}
+template <class List, class T>
+inline constexpr std::size_t index_of_v = index_of_present<List, T>();
 
 }  // namespace borg::detail
