@@ -71,9 +71,16 @@ public:
         return instance_.implementation_name();
     }
     /// New parameters; its conditions see them from its next tick on (the seed's setParams).
-    constexpr void set_params(const params_type& p) noexcept { instance_.set_params(p); }
+    /// (Each change here ends a quiet tick: see borg/executive.hpp.)
+    constexpr void set_params(const params_type& p) noexcept {
+        instance_.set_params(p);
+        rt_.note_change();
+    }
     /// Whether an exception of the child stops it (the seed's stop_in_case_of_exception).
-    constexpr void stop_in_case_of_exception(bool on) noexcept { instance_.set_stop_on_exception(on); }
+    constexpr void stop_in_case_of_exception(bool on) noexcept {
+        instance_.set_stop_on_exception(on);
+        rt_.note_change();
+    }
     /// Back to idle: it starts again when its precondition holds.
     void restart() { instance_.restart(rt_); }
     /// Stops it (with its children); it stays stopped until restarted.
@@ -164,7 +171,10 @@ public:
 
     /// By run-time name: false if there is no such child.
     constexpr bool stop_in_case_of_exception(std::string_view child, bool on) noexcept {
-        return with_child(child, [&](auto& c) { c.set_stop_on_exception(on); });
+        return with_child(child, [&](auto& c) {
+            c.set_stop_on_exception(on);
+            rt_.note_change();  // ends a quiet tick (borg/executive.hpp)
+        });
     }
     bool restart(std::string_view child) {
         return with_child(child, [&](auto& c) { c.restart(rt_); });

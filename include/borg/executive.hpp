@@ -9,12 +9,24 @@
 // tick makes no virtual call and throws nothing. Time comes from the caller:
 // a `now` earlier than the last tick counts as no time passing and is
 // reported to the observer (trace_event::time_regression).
+//
+// Quiet ticks. When the last tick started, finished, stopped and failed
+// nothing, nothing was written to the memory since, no other event happened
+// (a start or stop by the caller), no key fresh at the last tick has gone
+// stale and no running instance's timeout has passed, every condition has
+// the answer it had: the tick would change nothing again. In a graph whose
+// implementations have no update(ctx) such a quiet tick is skipped
+// (skips_quiet_ticks); in one with updates every tick runs whole, since an
+// update runs at every tick and may change anything. A skipped tick counts
+// in ticks() and moves the memory's clock like any; quiet_ticks() counts
+// them, skip_quiet_ticks(false) turns skipping off.
 #pragma once
 
 #include <array>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <span>
 #include <string_view>
@@ -67,16 +79,21 @@ public:
     using memory_type = borg::memory<typename Root::memory_schema, watched_queries_t<Root>>;
     using behaviors = behaviors_in_graph_t<Root>;
     static_assert(detail::instance_types_completed<behaviors_below_first_t<Root>>::value);  // before root_ (see there)
+    /// Whether quiet ticks (see the top of this file) are skipped: no
+    /// implementation of the graph has update(ctx).
+    static constexpr bool skips_quiet_ticks = !detail::some_behavior_may_update<behaviors>::value;
 
     /// An executive with a body of its own; `seed` seeds the selectors.
     explicit executive(std::uint64_t seed = 1) noexcept
         requires std::is_default_constructible_v<Body>
         : owned_body_{std::in_place}, body_(&*owned_body_), selectors_(seed) {
+        root_.bind(root_record_);
         watch_all();
     }
     /// An executive driving `body`, reporting to `observer`.
     explicit executive(Body& body, Observer observer = {}, std::uint64_t seed = 1) noexcept
         : body_(&body), observer_(observer), selectors_(seed) {
+        root_.bind(root_record_);
         watch_all();
     }
     executive(const executive&) = delete;
@@ -116,7 +133,24 @@ public:
         }
         ++ticks_;
         static_assert(code_instantiated);
-        if (root_.status() == status::running) root_.tick(*this);
+        if (root_.status() != status::running) return;
+        if constexpr (skips_quiet_ticks) {
+            if (quiet()) {
+                ++quiet_ticks_;
+                return;
+            }
+            const std::uint64_t events = events_, writes = memory_.writes();
+            quiet_deadline_ = std::numeric_limits<double>::infinity();  // the running instances' earliest, from this tick
+            root_.tick(*this);
+            // quiet from now if nothing happened in it (hooks may write, but only as something starts or stops)
+            quiet_since_ = events_ == events && memory_.writes() == writes ? memory_.now()
+                                                                           : std::numeric_limits<double>::quiet_NaN();
+            quiet_events_ = events_;
+            quiet_writes_ = memory_.writes();
+            quiet_until_known_ = false;
+        } else {
+            root_.tick(*this);
+        }
     }
 
     /// Stops the root behavior and everything below it.
@@ -133,6 +167,12 @@ public:
     [[nodiscard]] constexpr const behavior_instance<Root>& root() const noexcept { return root_; }
     [[nodiscard]] constexpr std::uint64_t ticks() const noexcept { return ticks_; }
     [[nodiscard]] constexpr std::uint64_t time_regressions() const noexcept { return time_regressions_; }
+    /// The ticks skipped so far because nothing could change in them (see the top of this file).
+    [[nodiscard]] constexpr std::uint64_t quiet_ticks() const noexcept { return quiet_ticks_; }
+    /// Whether quiet ticks are skipped (by default, where the graph allows:
+    /// skips_quiet_ticks); off, every tick evaluates every running instance.
+    constexpr void skip_quiet_ticks(bool on) noexcept { skip_enabled_ = on; }
+    [[nodiscard]] constexpr bool skipping_quiet_ticks() const noexcept { return skips_quiet_ticks && skip_enabled_; }
 
     /// Calls f(instance_info) for each live instance, parents before children.
     template <class F>
@@ -234,15 +274,45 @@ private:
     friend class detail::instance_core;
     template <class>
     friend class borg::behavior_instance;
+    template <class, class>
+    friend class borg::child_handle;
+    template <class, class, class>
+    friend class borg::implementation_context;
 
     /// Tells the observer what happened to `instance`.
     constexpr void report(trace_event::kind_t kind, const detail::instance_core& instance, std::string_view detail) noexcept {
+        if constexpr (skips_quiet_ticks) ++events_;  // something changed: the next tick is not quiet
         if constexpr (trace_observer<Observer>) {
             observer_.on_event({kind, memory_.now(), instance.id(), instance.name(), instance.behavior_name(),
                                 instance.implementation_name(), detail});
         }
     }
     [[nodiscard]] constexpr std::uint32_t next_id() noexcept { return next_id_++; }
+
+    /// A change that no event reports (a failed flag set without a new reason).
+    constexpr void note_change() noexcept {
+        if constexpr (skips_quiet_ticks) ++events_;
+    }
+    /// A running instance's deadline, in a tick (NaN: none; see quiet()).
+    BORG_INLINE constexpr void note_deadline(seconds deadline) noexcept {
+        if (deadline < quiet_deadline_) quiet_deadline_ = deadline;
+    }
+
+    /// Whether this tick would do nothing: the last tick was quiet (no
+    /// event in it), nothing happened since (no event, no write), and the
+    /// clock has not passed the time when a key fresh at that tick goes
+    /// stale or a running instance times out.
+    [[nodiscard]] constexpr bool quiet() noexcept {
+        if (!skip_enabled_ || !(quiet_since_ == quiet_since_) || events_ != quiet_events_ ||
+            memory_.writes() != quiet_writes_)
+            return false;
+        if (!quiet_until_known_) {  // once per quiet spell: the keys fresh at its start
+            const seconds fresh = memory_.fresh_until(quiet_since_);
+            quiet_until_ = fresh < quiet_deadline_ ? fresh : quiet_deadline_;
+            quiet_until_known_ = true;
+        }
+        return memory_.now() <= quiet_until_;
+    }
 
     constexpr void report_executive(trace_event::kind_t kind, std::string_view detail) noexcept {
         if constexpr (trace_observer<Observer>) observer_.on_event({kind, memory_.now(), 0, "executive", Root::name, {}, detail});
@@ -283,11 +353,27 @@ private:
     memory_type memory_{};
     selector_slots<behaviors> selectors_;
     behavior_instance<Root> root_{};
+    // The records of the instances (names, numbers, start times, reasons),
+    // apart from the instances, which a tick walks (borg/detail/instance_record.hpp).
+    typename behavior_instance<Root>::record_type root_record_{};
     bool ticked_ = false;
     bool started_before_first_tick_ = false;
     std::uint32_t next_id_ = 1;
     std::uint64_t ticks_ = 0;
     std::uint64_t time_regressions_ = 0;
+    // Quiet ticks (see quiet()): the events so far, and at the end of the
+    // last tick the events, the memory's writes, its time if nothing
+    // happened in it (else NaN), and the earliest deadline of the instances
+    // it ran; from them, once, the time until which nothing can change.
+    std::uint64_t events_ = 0;
+    std::uint64_t quiet_events_ = 0;
+    std::uint64_t quiet_writes_ = 0;
+    std::uint64_t quiet_ticks_ = 0;
+    seconds quiet_since_ = std::numeric_limits<double>::quiet_NaN();
+    seconds quiet_deadline_ = std::numeric_limits<double>::infinity();
+    seconds quiet_until_ = 0;
+    bool quiet_until_known_ = false;
+    bool skip_enabled_ = true;
 };
 
 }  // namespace borg

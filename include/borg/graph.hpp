@@ -83,6 +83,16 @@ using child_behaviors_t = typename detail::child_behaviors<children_tuple_t<I>>:
 template <class I>
 inline constexpr std::size_t child_count_v = child_behaviors_t<I>::size;
 
+namespace detail {
+/// Whether any of Implementations (a type_list) has children.
+template <class Implementations>
+struct any_has_children;
+template <class... I>
+struct any_has_children<type_list<I...>> {
+    static constexpr bool value = ((child_count_v<I> != 0) || ...);
+};
+}  // namespace detail
+
 inline constexpr std::size_t no_such_child = static_cast<std::size_t>(-1);
 
 /// The index of I's child named Name, or no_such_child.

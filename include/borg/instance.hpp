@@ -1,13 +1,14 @@
 // borg/instance.hpp - one behavior instance of the graph and its tick.
 //
-// An instance holds its status, flags, start time and name (instance_core,
-// the same class for every behavior), and what depends on its behavior: its
-// parameters, the state of its running implementation, i.e. the user's
-// implementation object and the instances of its children, and, last, out
-// of the tick's way, its failure reasons (compact records, see
-// failure_list in borg/status.hpp; reasons() gives a failure_view). The
-// implementations of one behavior share storage
-// (borg/detail/implementation_storage.hpp): only one runs at a time.
+// An instance holds its status, flags and deadline (instance_core, the same
+// class for every behavior), and what depends on its behavior: its
+// parameters and the state of its running implementation, i.e. the user's
+// implementation object and the instances of its children. Out of the
+// tick's way, in a tree of its own, is its record: name, number, start time
+// and failure reasons (compact records, see failure_list in
+// borg/status.hpp; reasons() gives a failure_view), see
+// borg/detail/instance_record.hpp. The implementations of one behavior share
+// storage (borg/detail/implementation_storage.hpp): only one runs at a time.
 //
 // The tick of a running instance (see README "The tick"):
 //   1. postcondition true -> finished: running children are stopped, the
@@ -28,6 +29,7 @@
 #include <utility>
 
 #include "borg/attributes.hpp"
+#include "borg/detail/behavior_record.hpp"
 #include "borg/detail/implementation_hook_forms.hpp"
 #include "borg/detail/implementation_hooks.hpp"
 #include "borg/detail/similar_hook_name_check.hpp"
@@ -67,9 +69,12 @@ public:
         detail::unqualified_t<decltype(Behavior::exceptions)>::size;
     static_assert(exception_count < detail::max_failure_table, "borg: a behavior has at most 239 exceptions");
     /// The timeout (if B has one), each exception, and four set_failed reasons.
-    using reasons_type = failure_list<(Behavior::timeout != no_timeout ? 1 : 0) + exception_count + detail::failure_text_slots>;
+    using reasons_type = failure_list<detail::failure_capacity_v<Behavior>>;
+    /// Where the instance's name, number, start time and reasons are kept.
+    using record_type = detail::behavior_record<Behavior>;
 
-    constexpr behavior_instance() noexcept : instance_core(detail::behavior_facts_v<Behavior>) {}
+    /// Bound to its record by its parent, or by the executive for the root.
+    constexpr behavior_instance() noexcept {}
     behavior_instance(const behavior_instance&) = delete;
     behavior_instance& operator=(const behavior_instance&) = delete;
 
@@ -77,7 +82,7 @@ public:
     // (and what instance_core answers: state, failed, name, id, started_at, ...)
 
     /// Why the failed flag is set: each reason once, in the order it happened.
-    [[nodiscard]] constexpr failure_view reasons() const noexcept { return reasons_.view(failure_table.data()); }
+    [[nodiscard]] constexpr failure_view reasons() const noexcept { return record().reasons.view(failure_table.data()); }
     [[nodiscard]] constexpr const params_type& params() const noexcept { return params_; }
     [[nodiscard]] static constexpr const std::array<std::string_view, implementation_count>&
     implementation_names() noexcept {
@@ -86,6 +91,8 @@ public:
 
     // ------------------------------------------------------------ what the parent does
 
+    /// Its record is `r` (the executive's, for the root).
+    constexpr void bind(record_type& r) noexcept { instance_core::bind(r); }
     constexpr void init(std::string_view name, const params_type& p, bool stop_on_exception,
                         std::uint32_t id) noexcept {
         name_it(name, stop_on_exception, id);
@@ -116,7 +123,8 @@ public:
     BORG_COLD void restart(RT& rt) {
         stop_run(rt, access(rt), "restarted");
         become_idle();
-        reasons_.clear();
+        record().reasons.clear();
+        rt.note_change();  // a finished or stopped instance is idle again: no event says so
     }
 
     /// Sets the failed flag with a reason.
@@ -185,8 +193,11 @@ private:
         return static_cast<std::uint8_t>(k);
     }();
 
+    [[nodiscard]] constexpr record_type& record() noexcept { return static_cast<record_type&>(*record_); }
+    [[nodiscard]] constexpr const record_type& record() const noexcept { return static_cast<const record_type&>(*record_); }
+
     [[nodiscard]] constexpr failure_sink sink() noexcept {
-        return reasons_.sink(failure_table.data(), failure_table.size());
+        return record().reasons.sink(failure_table.data(), failure_table.size());
     }
     /// Sets the failed flag with the reason of B's table at `code`.
     template <class RT>
@@ -209,11 +220,10 @@ private:
     template <class RT>
     static void emplace_chosen(instance_core& core, RT& rt) {
         auto& i = static_cast<behavior_instance&>(core);
-        i.reasons_.clear();
+        i.record().reasons.clear();
         // one implementation: no dispatch, and one function fewer per behavior
         if constexpr (implementation_count == 1)
-            init_children(rt, i.state_.template build<0>(),
-                          std::make_index_sequence<child_count_v<detail::type_at_t<implementations, 0>>>{});
+            i.template build_state<0>(rt);
         else
             i.emplace_implementation(rt, std::make_index_sequence<implementation_count>{});
     }
@@ -264,6 +274,7 @@ private:
         // 2. timeout
         if constexpr (Behavior::timeout != no_timeout) {
             if (times_out(rt.now())) fail_with(rt, 0);
+            if constexpr (RT::skips_quiet_ticks) rt.note_deadline(deadline_);  // when a quiet spell must end
         }
         // 3. exceptions: each that holds sets the failed flag with its text
         bool exception = false;
@@ -335,18 +346,27 @@ private:
     /// The chosen implementation's state, its children initialized from their declarations.
     template <class RT, std::size_t... K>
     void emplace_implementation(RT& rt, std::index_sequence<K...>) {
-        (void)((implementation_ == K
-                    ? (init_children(rt, state_.template build<K>(),
-                                     std::make_index_sequence<child_count_v<detail::type_at_t<implementations, K>>>{}),
-                       true)
-                    : false) ||
-               ...);
+        (void)((implementation_ == K ? (build_state<K>(rt), true) : false) || ...);
+    }
+    /// Builds the state of implementation K and its children's records, each
+    /// child bound to its record, named and numbered.
+    template <std::size_t K, class RT>
+    void build_state(RT& rt) {
+        using I = detail::type_at_t<implementations, K>;
+        if constexpr (child_count_v<I> == 0) {
+            (void)state_.template build<K>();
+        } else {
+            init_children(rt, state_.template build<K>(), record().children.template build<K>(),
+                          std::make_index_sequence<child_count_v<I>>{});
+        }
     }
     template <class RT, class I, std::size_t... C>
-    static void init_children([[maybe_unused]] RT& rt, [[maybe_unused]] detail::implementation_state<I>& st,
+    static void init_children(RT& rt, detail::implementation_state<I>& st, detail::implementation_record<I>& records,
                               std::index_sequence<C...>) {
-        // what init() does, written here (no init compiled per child)
+        // what bind() and init() do, written here (no init compiled per child)
         detail::in_order{(static_cast<detail::child_slot_t<I, C>&>(st.children)
+              .instance.bind(static_cast<detail::child_record_slot_t<I, C>&>(records).instance),
+          static_cast<detail::child_slot_t<I, C>&>(st.children)
               .instance.name_it(detail::child_declaration_v<I, C>.name, detail::child_declaration_v<I, C>.stop_on_exception,
                                 rt.next_id()),
           static_cast<detail::child_slot_t<I, C>&>(st.children).instance.params_ = detail::child_declaration_v<I, C>.params, 0)...};
@@ -404,26 +424,26 @@ private:
     /// What a behavior that does not retry keeps of its tries: nothing.
     struct no_retry_state {};
 
-    // The tick's state first (the core, the parameters, the running
-    // implementation with its children's instances), the reasons last: a
-    // tick reads them only when a reason is added.
+    // What the tick reads (the core, the parameters, the running
+    // implementation with its children's instances); the rest is the record.
     params_type params_{};
     storage_type state_;  // the running implementation's state (see borg/detail/implementation_storage.hpp)
     [[no_unique_address]] std::conditional_t<may_retry, detail::retry_state, no_retry_state> retry_{};
-    reasons_type reasons_{};
 };
 
 namespace detail {
-/// Completes the instance type of each behavior of List, in order. Given
-/// the behaviors below each one first (behaviors_below_first_t), no
-/// instance type is completed inside another's (an instance holds its
-/// children's), so that the depth of a graph costs no template
-/// instantiation depth: a chain of a thousand behaviors compiles.
+/// Completes the instance and record types of each behavior of List, in
+/// order. Given the behaviors below each one first
+/// (behaviors_below_first_t), no instance or record type is completed
+/// inside another's (an instance holds its children's, a record their
+/// records), so that the depth of a graph costs no template instantiation
+/// depth: a chain of a thousand behaviors compiles.
 template <class List>
 struct instance_types_completed;
 template <class... B>
 struct instance_types_completed<type_list<B...>> {
-    static constexpr std::array<std::size_t, 1 + sizeof...(B)> sizes{0, sizeof(behavior_instance<B>)...};  // in order: a braced list
+    static constexpr std::array<std::size_t, 1 + sizeof...(B)> sizes{
+        0, (sizeof(behavior_instance<B>) + sizeof(behavior_record<B>))...};  // in order: a braced list
     static constexpr bool value = sizes[0] == 0;
 };
 

@@ -53,6 +53,8 @@
 #include "borg/memory_key_argument.hpp"
 #include "borg/memory_schema.hpp"
 #include "borg/time.hpp"
+#include "borg/detail/in_order.hpp"
+#include "borg/detail/time_bound.hpp"
 #include "borg/detail/type_list_operations.hpp"
 #include "borg/type_list.hpp"
 
@@ -434,6 +436,35 @@ public:
     /// How many times a wasever query was evaluated that this memory does not watch (it counted as false).
     [[nodiscard]] constexpr std::size_t unwatched_queries() const noexcept { return unwatched_; }
 
+    // ------------------------------------------------------------ what can change
+
+    /// A count of the writes that stored something (one per write call,
+    /// an array's whole write one, a refused write none, unless an array
+    /// write stored some of its elements): if it has not moved, no value,
+    /// stamp or latch has changed.
+    [[nodiscard]] constexpr std::uint64_t writes() const noexcept { return writes_; }
+
+    /// The last time up to which every key (and array element) fresh at
+    /// `at` stays fresh, with no write: the earliest last_within(stamp,
+    /// freshness) among them (+infinity if none is fresh). Between `at` and
+    /// that time no m.isnow changes its answer: a key stale at `at` stays
+    /// stale as time goes on (now - stamp only grows), and one fresh stays
+    /// fresh until then. The executive uses it to skip ticks in which
+    /// nothing can change (see borg/executive.hpp).
+    [[nodiscard]] constexpr seconds fresh_until(seconds at) const noexcept {
+        seconds until = std::numeric_limits<double>::infinity();
+        const auto keep = [&](seconds stamp, seconds freshness) {
+            if (at - stamp <= freshness) {
+                const seconds last = detail::last_within(stamp, freshness);
+                if (last < until) until = last;
+            }
+        };
+        [&]<class... K>(type_list<K...>) {
+            detail::in_order{(fresh_until_of<K>(keep), 0)...};
+        }(keys{});
+        return until;
+    }
+
     // ------------------------------------------------------------ latches
 
     /// Keeps a latch for `query` (its address identifies it). False if no
@@ -532,8 +563,21 @@ private:
         }(distinct_watched{});
     }
 
+    template <class Key, class F>
+    constexpr void fresh_until_of(F& keep) const noexcept {
+        const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
+        if constexpr (expr::array_key<Key>) {
+            for (const seconds stamp : slot.written_at) keep(stamp, Key::freshness);
+        } else {
+            keep(slot.written_at, Key::freshness);
+        }
+    }
+
+    /// After each write that may have stored something: counted (writes()),
+    /// and the latches of the queries that read Key re-evaluated.
     template <class Key>
     constexpr void update_latches() noexcept {
+        ++writes_;
         std::apply(
             [this](auto&... group) {
                 (
@@ -615,6 +659,7 @@ private:
     typename detail::key_slots<keys>::type slots_{};
     latch_tuple latches_{};
     seconds now_ = 0;
+    std::uint64_t writes_ = 0;
     std::size_t refused_ = 0;
     write_status last_refusal_ = write_status::ok;
     mutable std::size_t unwatched_ = 0;

@@ -21,3 +21,7 @@ target_include_directories(test_runtime PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # DSL and the executive.
 borg_add_doctest(test_array_keys SOURCES test_array_keys.cpp LABELS runtime)
 borg_generate(TARGET test_array_keys CONFIG arrays.config NAMESPACE ak HEADER arrays.hpp)
+
+# Quiet ticks (quiet.config, namespace qt): skipped ticks are never seen.
+borg_add_doctest(test_quiet_ticks SOURCES test_quiet_ticks.cpp LABELS runtime)
+borg_generate(TARGET test_quiet_ticks CONFIG quiet.config NAMESPACE qt HEADER quiet.hpp)

@@ -3,6 +3,7 @@
 #include "implementations.hpp"
 
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 #include <doctest/doctest.h>
@@ -157,6 +158,32 @@ TEST_CASE("time bound: now <= last_within(stamp, f) exactly when now - stamp <= 
         }
     }
     CHECK(checked > 10000);
+}
+
+// Stamps from 0 to the span (a clock that starts at 0) take the stepping
+// path (last_within_near): checked on many of them, each span from tiny to huge.
+TEST_CASE("time bound: stamps from 0 to the span, the stepping path") {
+    std::uint64_t state = 0x9e3779b97f4a7c15ull;
+    const auto next = [&state] {  // splitmix64: a fixed sequence
+        std::uint64_t z = (state += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    };
+    std::size_t checked = 0;
+    for (int i = 0; i < 4000; ++i) {
+        const double span = std::ldexp(1.0 + static_cast<double>(next() >> 11) * 0x1p-53, static_cast<int>(next() % 120) - 60);
+        const double stamp = span * (static_cast<double>(next() >> 11) * 0x1p-53);  // in [0, span)
+        const double until = borg::detail::last_within(stamp, span);
+        double t = until;
+        for (int k = 0; k < 3; ++k) t = borg::detail::next_down(t);
+        for (int k = 0; k < 7; ++k, t = borg::detail::next_up(t)) {
+            INFO("stamp " << stamp << ", span " << span << ", now " << t);
+            CHECK((t <= until) == (t - stamp <= span));
+            ++checked;
+        }
+    }
+    CHECK(checked == 4000 * 7);
 }
 
 TEST_CASE("m.isnow at the freshness boundary: a key stamped at s is fresh while now - s <= freshness") {

@@ -60,8 +60,9 @@ using child_slot_t = child_slot<K, child_instance_t<I, K>>;
 template <class B, std::size_t K>
 inline constexpr const auto& exception_v = declaration_at<K>(B::exceptions);
 
-/// Whether any of a behavior's implementations may have on_start, on_stop,
-/// or children: a step none of them needs is not compiled for the behavior.
+/// Whether any of a behavior's implementations may have on_start or
+/// on_stop: a step none of them needs is not compiled for the behavior
+/// (any_has_children, in borg/graph.hpp, says the same of children).
 template <class Implementations>
 struct any_may_have_on_start;
 template <class... I>
@@ -70,10 +71,26 @@ template <class Implementations>
 struct any_may_have_on_stop;
 template <class... I>
 struct any_may_have_on_stop<type_list<I...>> : std::bool_constant<(may_have_on_stop_v<typename I::type> || ...)> {};
+
 template <class Implementations>
-struct any_has_children;
+struct any_may_have_update;
 template <class... I>
-struct any_has_children<type_list<I...>> : std::bool_constant<((child_count_v<I> != 0) || ...)> {};
+struct any_may_have_update<type_list<I...>> : std::bool_constant<(may_have_update_v<typename I::type> || ...)> {};
+
+/// Whether an implementation of one of Behaviors (a type_list) may have
+/// update(ctx): then a tick has work to do even when nothing changed.
+template <class Behaviors>
+struct some_behavior_may_update;
+template <class... B>
+struct some_behavior_may_update<type_list<B...>> {
+    // an array, not a fold: a graph may have a thousand behaviors (borg/detail/in_order.hpp)
+    static constexpr bool each[] = {false, any_may_have_update<typename B::implementations>::value...};
+    static constexpr bool value = [] {
+        for (const bool b : each)
+            if (b) return true;
+        return false;
+    }();
+};
 
 }  // namespace detail
 

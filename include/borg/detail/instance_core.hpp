@@ -1,9 +1,11 @@
 // borg/detail/instance_core.hpp - what every behavior instance holds, whatever its
-// behavior: status, flags, start time, name, and the bookkeeping of a start,
-// a stop and a finish.
+// behavior: status, flags, deadline, where its record is, and the
+// bookkeeping of a start, a stop and a finish.
 //
 // behavior_instance<B> (borg/instance.hpp) derives from it and adds what
-// depends on B: parameters, failure reasons, the running implementation.
+// depends on B: parameters and the running implementation. What a running
+// tick does not read (name, number, start time, failure reasons) is the
+// instance's record, apart (borg/detail/instance_record.hpp).
 // Keeping the rest here means a graph of a thousand behaviors compiles it
 // once, not a thousand times. That includes the rare paths themselves (a
 // start, its retries, the end of a run, a failure): they are written here
@@ -25,34 +27,11 @@
 #include "borg/select/outcome.hpp"
 #include "borg/status.hpp"
 #include "borg/time.hpp"
+#include "borg/detail/instance_record.hpp"
 #include "borg/detail/time_bound.hpp"
 #include "borg/trace.hpp"
 
 namespace borg::detail {
-
-/// What an instance knows of its behavior without being a template: the
-/// behavior's name and its implementations' names (one per behavior, static).
-struct behavior_facts {
-    std::string_view behavior;
-    const std::string_view* implementations = nullptr;
-    std::size_t implementation_count = 0;
-};
-
-template <class List>
-struct implementation_names_of;
-template <template <class...> class L, class... I>
-struct implementation_names_of<L<I...>> {
-    static constexpr std::array<std::string_view, sizeof...(I)> value{I::name...};
-};
-
-/// The names of behavior B's implementations, in declared order.
-template <class B>
-inline constexpr const auto& implementation_names_v = implementation_names_of<typename B::implementations>::value;
-
-/// The facts of behavior B.
-template <class B>
-inline constexpr behavior_facts behavior_facts_v{B::name, implementation_names_v<B>.data(),
-                                                 implementation_names_v<B>.size()};
 
 class instance_core;
 
@@ -116,18 +95,19 @@ class instance_core {
 public:
     static constexpr std::size_t none = static_cast<std::size_t>(-1);
 
-    explicit constexpr instance_core(const behavior_facts& facts) noexcept
-        : facts_(&facts), name_(facts.behavior) {}
+    /// Not yet bound to its record: its parent (or the executive) binds it
+    /// before anything else asks it anything.
+    constexpr instance_core() noexcept {}
 
     [[nodiscard]] constexpr borg::status status() const noexcept { return status_; }
     [[deprecated("the status is status()")]] [[nodiscard]] constexpr borg::status state() const noexcept {
         return status_;
     }
     [[nodiscard]] constexpr bool failed() const noexcept { return failed_; }
-    [[nodiscard]] constexpr std::string_view name() const noexcept { return name_; }
-    [[nodiscard]] constexpr std::string_view behavior_name() const noexcept { return facts_->behavior; }
-    [[nodiscard]] constexpr std::uint32_t id() const noexcept { return id_; }
-    [[nodiscard]] constexpr seconds started_at() const noexcept { return started_at_; }
+    [[nodiscard]] constexpr std::string_view name() const noexcept { return record_->name; }
+    [[nodiscard]] constexpr std::string_view behavior_name() const noexcept { return record_->facts->behavior; }
+    [[nodiscard]] constexpr std::uint32_t id() const noexcept { return record_->id; }
+    [[nodiscard]] constexpr seconds started_at() const noexcept { return record_->started_at; }
     [[nodiscard]] constexpr bool stops_on_exception() const noexcept { return stop_on_exception_; }
     /// The index of the implementation chosen at the last start (none before).
     [[nodiscard]] constexpr std::size_t implementation_index() const noexcept {
@@ -135,7 +115,7 @@ public:
     }
     [[nodiscard]] constexpr std::string_view implementation_name() const noexcept {
         if (implementation_ == no_implementation) return {};
-        return facts_->implementations[implementation_];
+        return record_->facts->implementations[implementation_];
     }
     [[nodiscard]] constexpr expr::child_state child_state() const noexcept {
         return {status_ == status::running, status_ == status::finished, failed_};
@@ -144,10 +124,12 @@ public:
     constexpr void set_stop_on_exception(bool on) noexcept { stop_on_exception_ = on; }
 
 protected:
+    /// Its record is `r` (which outlives it, or is rebound first).
+    constexpr void bind(instance_record& r) noexcept { record_ = &r; }
     constexpr void name_it(std::string_view name, bool stop_on_exception, std::uint32_t id) noexcept {
-        name_ = name;
+        record_->name = name;
+        record_->id = id;
         stop_on_exception_ = stop_on_exception;
-        id_ = id;
     }
 
     /// A new start: no implementation tried yet, `retries` retries allowed
@@ -166,7 +148,7 @@ protected:
     }
     /// The run's clock starts at `at`: it times out once now - at > timeout.
     constexpr void start_clock(seconds at, seconds timeout) noexcept {
-        started_at_ = at;
+        record_->started_at = at;
         // now > deadline_ exactly when now - at > timeout (borg/detail/time_bound.hpp);
         // from -inf every time but -inf is later than the timeout
         deadline_ = timeout == no_timeout ? std::numeric_limits<double>::quiet_NaN()
@@ -251,7 +233,7 @@ protected:
         if (how == run_end::stopped) status_ = status::stopped;
         if (how != run_end::stopped || failed_)
             b.steps->record(b.selector, implementation_,
-                            {how == run_end::finished && !failed_, rt.now() - started_at_});
+                            {how == run_end::finished && !failed_, rt.now() - record_->started_at});
         report(rt, how == run_end::finished ? trace_event::finish : trace_event::stop, why);
         free_state(b);
     }
@@ -278,37 +260,39 @@ protected:
     /// Sets the failed flag with a reason.
     template <class RT>
     BORG_COLD void fail(RT& rt, failure_sink reasons, failure_reason::kind_t kind, std::string_view text) {
+        const bool was_failed = failed_;
         failed_ = true;
         if (reasons.add(failure_reason{kind, text, rt.now()}))
             report(rt, kind == failure_reason::exception ? trace_event::exception : trace_event::failure, text);
+        else if (!was_failed)
+            rt.note_change();  // the flag is new, the reason not (it did not fit)
     }
     /// Sets the failed flag with the reason of the behavior's table at
     /// `code` (0: the timeout; 1 + k: the k-th exception).
     template <class RT>
     BORG_COLD void fail(RT& rt, failure_sink reasons, std::uint8_t code) {
+        const bool was_failed = failed_;
         failed_ = true;
         if (reasons.add(code, rt.now()))
             report(rt, code == 0 ? trace_event::failure : trace_event::exception, reasons.table[code]);
+        else if (!was_failed)
+            rt.note_change();
     }
 
     static constexpr std::uint8_t no_implementation = 0xFF;
 
-    // What every tick reads first, in the first 24 bytes: a tick then
-    // mostly touches one cache line of each instance. Smallest types, no
-    // padding but to align the time stamps (40 bytes on a 32-bit target,
-    // 56 on a 64-bit one); what only a retrying behavior needs is its
-    // instance's retry_state.
+    // What every tick reads: 24 bytes on a 64-bit target (20 on a 32-bit
+    // one), the smallest types, no padding but to align the deadline; what
+    // only a retrying behavior needs is its instance's retry_state, and what
+    // a steady tick does not read is the record.
     borg::status status_ = status::idle;
     bool failed_ = false;
     bool stop_on_exception_ = false;
     std::uint8_t implementation_ = no_implementation;
     std::uint8_t retries_left_ = 0;
     bool alive_ = false;  // the state of implementation_ is built (see borg/detail/implementation_storage.hpp)
-    std::uint32_t id_ = 0;
-    const behavior_facts* facts_;
+    instance_record* record_ = nullptr;
     seconds deadline_ = std::numeric_limits<double>::quiet_NaN();  // NaN: no timeout to come
-    seconds started_at_ = 0;
-    std::string_view name_;
 };
 
 }  // namespace borg::detail

@@ -63,15 +63,18 @@ BORG_COLD constexpr seconds last_within_search(seconds stamp, seconds span) noex
 /// last_within for a stamp from 0 to span (a clock that starts at 0): the
 /// answer is a double or two from the rounded sum u = stamp + span (u is at
 /// least span, so a step of one double at u moves x - stamp by about as
-/// much as span's own spacing), found by stepping from u; other stamps go
-/// to the search.
+/// much as span's own spacing), found by stepping from u. u is positive, so
+/// the doubles next to it are those whose bits are u's plus or minus one
+/// (the largest finite double plus one is +infinity, which does not pass).
+/// Other stamps, and a sum that overflows, go to the search.
 BORG_COLD constexpr seconds last_within_near(seconds stamp, seconds span) noexcept {
-    if (!(stamp >= 0) || !(span > 0) || !(span < std::numeric_limits<double>::infinity()))
+    constexpr double infinity = std::numeric_limits<double>::infinity();
+    if (!(stamp >= 0) || !(span > 0) || !(span < infinity) || !(stamp + span < infinity))
         return last_within_search(stamp, span);
-    double t = stamp + span;
-    while (!(t - stamp <= span)) t = next_down(t);
-    while (next_up(t) - stamp <= span) t = next_up(t);
-    return t;
+    auto bits = std::bit_cast<std::uint64_t>(stamp + span);
+    while (!(std::bit_cast<double>(bits) - stamp <= span)) --bits;  // stops at span at the latest
+    while (std::bit_cast<double>(bits + 1) - stamp <= span) ++bits;
+    return std::bit_cast<double>(bits);
 }
 
 /// The largest double t with t - stamp <= span (span positive and finite),
