@@ -444,9 +444,10 @@ public:
     /// stamp or latch has changed.
     [[nodiscard]] constexpr std::uint64_t writes() const noexcept { return writes_; }
 
-    /// The last time up to which every key (and array element) fresh at
-    /// `at` stays fresh, with no write: the earliest last_within(stamp,
-    /// freshness) among them (+infinity if none is fresh). Between `at` and
+    /// A time up to which every key (and array element) fresh at `at` stays
+    /// fresh, with no write: at most the earliest last_within(stamp,
+    /// freshness) among them, and a few units in the last place below it at
+    /// most (+infinity if none is fresh). Between `at` and
     /// that time no m.isnow changes its answer: a key stale at `at` stays
     /// stale as time goes on (now - stamp only grows), and one fresh stays
     /// fresh until then. The executive uses it to skip ticks in which
@@ -455,7 +456,15 @@ public:
         seconds until = std::numeric_limits<double>::infinity();
         const auto keep = [&](seconds stamp, seconds freshness) {
             if (at - stamp <= freshness) {
-                const seconds last = detail::last_within(stamp, freshness);
+                // A time a little before the last one within the freshness
+                // will do (a quiet spell then ends a tick early, at worst),
+                // if it passes the test itself: c - stamp <= freshness means
+                // c <= last_within(stamp, freshness). The margin covers the
+                // rounding of the sum and of the test's difference; the exact
+                // search is the fallback.
+                const seconds sum = stamp + freshness;
+                const seconds c = sum - (__builtin_fabs(sum) + __builtin_fabs(stamp)) * 0x1p-50;
+                const seconds last = c - stamp <= freshness ? c : detail::last_within(stamp, freshness);
                 if (last < until) until = last;
             }
         };

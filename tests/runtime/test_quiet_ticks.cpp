@@ -6,7 +6,10 @@
 // end a quiet spell at the first tick they can change something in.
 #include "quiet.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -255,4 +258,32 @@ TEST_CASE("quiet ticks: in a graph with updates, every tick runs the updates") {
     CHECK(exec.find("busy_root/early")->status == borg::status::idle);
     exec.tick(1.1);
     CHECK(exec.find("busy_root/early")->status == borg::status::running);
+}
+
+TEST_CASE("memory::fresh_until: never after a fresh key goes stale, and just before it") {
+    std::uint64_t state = 99;
+    const auto uniform = [&state] { return static_cast<double>(next_random(state) >> 11) * 0x1p-53; };
+    for (int i = 0; i != 20000; ++i) {
+        executive exec;
+        auto& m = exec.memory();
+        const double base = (i % 3 == 0) ? 1e6 * uniform() : (i % 3 == 1 ? uniform() : -50 * uniform());
+        const double sa = base + uniform(), sb = base + 2 * uniform(), sx = base + 0.5 * uniform();
+        if (i % 5 != 0) m.write(qt::mem::a, true, sa);
+        m.write(qt::mem::b, false, sb);
+        m.write(qt::mem::x, 1.0, sx);
+        const double at = base + 2.5 * uniform();
+        double expected = std::numeric_limits<double>::infinity();
+        const auto keep = [&](double stamp, double f) {
+            if (at - stamp <= f) expected = std::min(expected, borg::detail::last_within(stamp, f));
+        };
+        if (i % 5 != 0) keep(sa, 0.5);
+        keep(sb, 1.0);
+        keep(sx, 0.3);
+        const double until = m.fresh_until(at);
+        INFO("at " << at << ", stamps " << sa << " " << sb << " " << sx);
+        CHECK(until <= expected);
+        if (expected != std::numeric_limits<double>::infinity()) {
+            CHECK(expected - until <= 1e-13 * (1 + std::abs(expected)));
+        }
+    }
 }

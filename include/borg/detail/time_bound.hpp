@@ -81,7 +81,7 @@ BORG_COLD constexpr seconds last_within_near(seconds stamp, seconds span) noexce
 /// so that `now <= last_within(stamp, span)` is `now - stamp <= span`. NaN,
 /// which no time reaches, when stamp is NaN or -infinity (nothing passes).
 ///
-/// Inline, the usual case: a stamp of at least `span`. Then x - stamp is
+/// Inline, the usual cases. A stamp of at least `span`: then x - stamp is
 /// exact for every x in [stamp, 2 stamp] (Sterbenz), so the answer is
 /// stamp + span rounded down: the rounded sum u, or the double below it when
 /// u - stamp shows the sum was rounded up (u > 0, so that double's bits are
@@ -90,6 +90,19 @@ BORG_INLINE constexpr seconds last_within(seconds stamp, seconds span) noexcept 
     if (stamp >= span) {
         const double u = stamp + span;
         return u - stamp <= span ? u : std::bit_cast<double>(std::bit_cast<std::uint64_t>(u) - 1);
+    }
+    // A stamp from 0 to span (a clock that starts at 0): mostly u or the
+    // double below it, which is the answer if it passes and the double
+    // above it does not (x - stamp does not decrease as x grows); else
+    // last_within_near steps further.
+    const double u = stamp + span;
+    if (stamp >= 0 && u < std::numeric_limits<double>::infinity()) {
+        const auto bits = std::bit_cast<std::uint64_t>(u);  // u >= span > 0: its neighbours are its bits +- 1
+        if (u - stamp <= span) {
+            if (!(std::bit_cast<double>(bits + 1) - stamp <= span)) return u;
+        } else if (std::bit_cast<double>(bits - 1) - stamp <= span) {
+            return std::bit_cast<double>(bits - 1);
+        }
     }
     return last_within_near(stamp, span);
 }
