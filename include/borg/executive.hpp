@@ -48,6 +48,41 @@ namespace borg {
 /// The body of a graph that drives no robot.
 struct no_body {};
 
+namespace detail {
+/// What an executive that skips quiet ticks keeps to know one (see
+/// executive::quiet()): the events so far; at the end of the last tick the
+/// events, the memory's writes, its time if nothing happened in it (else
+/// NaN), and the earliest deadline of the instances it ran; from them,
+/// once per quiet spell, the time until which nothing can change. Counts
+/// are compared for equality only: 32 bits wrap harmlessly.
+struct quiet_marks {
+    std::uint32_t events = 0;
+    std::uint32_t events_then = 0;
+    std::uint32_t writes_then = 0;
+    bool until_known = false;
+    std::uint64_t ticks = 0;
+    seconds since = std::numeric_limits<double>::quiet_NaN();
+    seconds deadline = std::numeric_limits<double>::infinity();
+    seconds until = 0;
+};
+/// ... and one that does not (a graph with updates): nothing.
+struct no_quiet_marks {};
+
+/// The record of the root behavior B, or nothing where B is not a
+/// behavior (a build error already: no second one from here).
+template <bool IsBehavior>
+struct root_record {
+    template <class B>
+    using type = behavior_record<B>;
+};
+struct no_record {};
+template <>
+struct root_record<false> {
+    template <class>
+    using type = no_record;
+};
+}  // namespace detail
+
 /// What the executive reports of one instance (see for_each_instance / find).
 struct instance_info {
     std::string_view name;            // the child's name, or the root behavior's
@@ -87,13 +122,13 @@ public:
     explicit executive(std::uint64_t seed = 1) noexcept
         requires std::is_default_constructible_v<Body>
         : owned_body_{std::in_place}, body_(&*owned_body_), selectors_(seed) {
-        root_.bind(root_record_);
+        bind_root();
         watch_all();
     }
     /// An executive driving `body`, reporting to `observer`.
     explicit executive(Body& body, Observer observer = {}, std::uint64_t seed = 1) noexcept
         : body_(&body), observer_(observer), selectors_(seed) {
-        root_.bind(root_record_);
+        bind_root();
         watch_all();
     }
     executive(const executive&) = delete;
@@ -136,18 +171,18 @@ public:
         if (root_.status() != status::running) return;
         if constexpr (skips_quiet_ticks) {
             if (quiet()) {
-                ++quiet_ticks_;
+                ++quiet_.ticks;
                 return;
             }
-            const std::uint64_t events = events_, writes = memory_.writes();
-            quiet_deadline_ = std::numeric_limits<double>::infinity();  // the running instances' earliest, from this tick
+            const std::uint32_t events = quiet_.events, writes = memory_.writes();
+            quiet_.deadline = std::numeric_limits<double>::infinity();  // the running instances' earliest, from this tick
             root_.tick(*this);
             // quiet from now if nothing happened in it (hooks may write, but only as something starts or stops)
-            quiet_since_ = events_ == events && memory_.writes() == writes ? memory_.now()
-                                                                           : std::numeric_limits<double>::quiet_NaN();
-            quiet_events_ = events_;
-            quiet_writes_ = memory_.writes();
-            quiet_until_known_ = false;
+            quiet_.since = quiet_.events == events && memory_.writes() == writes ? memory_.now()
+                                                                                 : std::numeric_limits<double>::quiet_NaN();
+            quiet_.events_then = quiet_.events;
+            quiet_.writes_then = memory_.writes();
+            quiet_.until_known = false;
         } else {
             root_.tick(*this);
         }
@@ -168,7 +203,10 @@ public:
     [[nodiscard]] constexpr std::uint64_t ticks() const noexcept { return ticks_; }
     [[nodiscard]] constexpr std::uint64_t time_regressions() const noexcept { return time_regressions_; }
     /// The ticks skipped so far because nothing could change in them (see the top of this file).
-    [[nodiscard]] constexpr std::uint64_t quiet_ticks() const noexcept { return quiet_ticks_; }
+    [[nodiscard]] constexpr std::uint64_t quiet_ticks() const noexcept {
+        if constexpr (skips_quiet_ticks) return quiet_.ticks;
+        else return 0;
+    }
     /// Whether quiet ticks are skipped (by default, where the graph allows:
     /// skips_quiet_ticks); off, every tick evaluates every running instance.
     constexpr void skip_quiet_ticks(bool on) noexcept { skip_enabled_ = on; }
@@ -281,7 +319,7 @@ private:
 
     /// Tells the observer what happened to `instance`.
     constexpr void report(trace_event::kind_t kind, const detail::instance_core& instance, std::string_view detail) noexcept {
-        if constexpr (skips_quiet_ticks) ++events_;  // something changed: the next tick is not quiet
+        if constexpr (skips_quiet_ticks) ++quiet_.events;  // something changed: the next tick is not quiet
         if constexpr (trace_observer<Observer>) {
             observer_.on_event({kind, memory_.now(), instance.id(), instance.name(), instance.behavior_name(),
                                 instance.implementation_name(), detail});
@@ -291,11 +329,11 @@ private:
 
     /// A change that no event reports (a failed flag set without a new reason).
     constexpr void note_change() noexcept {
-        if constexpr (skips_quiet_ticks) ++events_;
+        if constexpr (skips_quiet_ticks) ++quiet_.events;
     }
     /// A running instance's deadline, in a tick (NaN: none; see quiet()).
     BORG_INLINE constexpr void note_deadline(seconds deadline) noexcept {
-        if (deadline < quiet_deadline_) quiet_deadline_ = deadline;
+        if (deadline < quiet_.deadline) quiet_.deadline = deadline;
     }
 
     /// Whether this tick would do nothing: the last tick was quiet (no
@@ -303,15 +341,15 @@ private:
     /// clock has not passed the time when a key fresh at that tick goes
     /// stale or a running instance times out.
     [[nodiscard]] constexpr bool quiet() noexcept {
-        if (!skip_enabled_ || !(quiet_since_ == quiet_since_) || events_ != quiet_events_ ||
-            memory_.writes() != quiet_writes_)
+        if (!skip_enabled_ || !(quiet_.since == quiet_.since) || quiet_.events != quiet_.events_then ||
+            memory_.writes() != quiet_.writes_then)
             return false;
-        if (!quiet_until_known_) {  // once per quiet spell: the keys fresh at its start
-            const seconds fresh = memory_.fresh_until(quiet_since_);
-            quiet_until_ = fresh < quiet_deadline_ ? fresh : quiet_deadline_;
-            quiet_until_known_ = true;
+        if (!quiet_.until_known) {  // once per quiet spell: the keys fresh at its start
+            const seconds fresh = memory_.fresh_until(quiet_.since);
+            quiet_.until = fresh < quiet_.deadline ? fresh : quiet_.deadline;
+            quiet_.until_known = true;
         }
-        return memory_.now() <= quiet_until_;
+        return memory_.now() <= quiet_.until;
     }
 
     constexpr void report_executive(trace_event::kind_t kind, std::string_view detail) noexcept {
@@ -321,6 +359,11 @@ private:
     template <class B>
     static instance_info info_of(const behavior_instance<B>& i, std::size_t depth) noexcept {
         return {i.name(), B::name, i.implementation_name(), i.status(), i.failed(), depth, i.id(), i.reasons()};
+    }
+
+    /// The root's record is the executive's (the others are built with their instances).
+    void bind_root() noexcept {
+        if constexpr (behavior_declaration<Root>) root_.bind(root_record_);  // (else a build error already)
     }
 
     /// Gives every m.wasever query of the graph its latch.
@@ -355,24 +398,14 @@ private:
     behavior_instance<Root> root_{};
     // The records of the instances (names, numbers, start times, reasons),
     // apart from the instances, which a tick walks (borg/detail/instance_record.hpp).
-    typename behavior_instance<Root>::record_type root_record_{};
+    typename detail::root_record<behavior_declaration<Root>>::template type<Root> root_record_{};
     bool ticked_ = false;
     bool started_before_first_tick_ = false;
     std::uint32_t next_id_ = 1;
     std::uint64_t ticks_ = 0;
     std::uint64_t time_regressions_ = 0;
-    // Quiet ticks (see quiet()): the events so far, and at the end of the
-    // last tick the events, the memory's writes, its time if nothing
-    // happened in it (else NaN), and the earliest deadline of the instances
-    // it ran; from them, once, the time until which nothing can change.
-    std::uint64_t events_ = 0;
-    std::uint64_t quiet_events_ = 0;
-    std::uint64_t quiet_writes_ = 0;
-    std::uint64_t quiet_ticks_ = 0;
-    seconds quiet_since_ = std::numeric_limits<double>::quiet_NaN();
-    seconds quiet_deadline_ = std::numeric_limits<double>::infinity();
-    seconds quiet_until_ = 0;
-    bool quiet_until_known_ = false;
+    // Quiet ticks (see quiet()), kept only by a graph that skips them.
+    [[no_unique_address]] std::conditional_t<skips_quiet_ticks, detail::quiet_marks, detail::no_quiet_marks> quiet_{};
     bool skip_enabled_ = true;
 };
 

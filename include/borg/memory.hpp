@@ -442,12 +442,12 @@ public:
     /// an array's whole write one, a refused write none, unless an array
     /// write stored some of its elements): if it has not moved, no value,
     /// stamp or latch has changed.
-    [[nodiscard]] constexpr std::uint64_t writes() const noexcept { return writes_; }
+    /// (32 bits: compared for equality only, a wrap is harmless.)
+    [[nodiscard]] constexpr std::uint32_t writes() const noexcept { return writes_; }
 
-    /// A time up to which every key (and array element) fresh at `at` stays
-    /// fresh, with no write: at most the earliest last_within(stamp,
-    /// freshness) among them, and a few units in the last place below it at
-    /// most (+infinity if none is fresh). Between `at` and
+    /// The last time up to which every key (and array element) fresh at
+    /// `at` stays fresh, with no write: the earliest last_within(stamp,
+    /// freshness) among them (+infinity if none is fresh). Between `at` and
     /// that time no m.isnow changes its answer: a key stale at `at` stays
     /// stale as time goes on (now - stamp only grows), and one fresh stays
     /// fresh until then. The executive uses it to skip ticks in which
@@ -456,15 +456,7 @@ public:
         seconds until = std::numeric_limits<double>::infinity();
         const auto keep = [&](seconds stamp, seconds freshness) {
             if (at - stamp <= freshness) {
-                // A time a little before the last one within the freshness
-                // will do (a quiet spell then ends a tick early, at worst),
-                // if it passes the test itself: c - stamp <= freshness means
-                // c <= last_within(stamp, freshness). The margin covers the
-                // rounding of the sum and of the test's difference; the exact
-                // search is the fallback.
-                const seconds sum = stamp + freshness;
-                const seconds c = sum - (__builtin_fabs(sum) + __builtin_fabs(stamp)) * 0x1p-50;
-                const seconds last = c - stamp <= freshness ? c : detail::last_within(stamp, freshness);
+                const seconds last = detail::last_within(stamp, freshness);  // inline, a few instructions, mostly
                 if (last < until) until = last;
             }
         };
@@ -668,7 +660,7 @@ private:
     typename detail::key_slots<keys>::type slots_{};
     latch_tuple latches_{};
     seconds now_ = 0;
-    std::uint64_t writes_ = 0;
+    std::uint32_t writes_ = 0;
     std::size_t refused_ = 0;
     write_status last_refusal_ = write_status::ok;
     mutable std::size_t unwatched_ = 0;

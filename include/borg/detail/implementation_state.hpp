@@ -74,13 +74,22 @@ struct any_may_have_on_stop<type_list<I...>> : std::bool_constant<(may_have_on_s
 
 template <class Implementations>
 struct any_may_have_update;
+/// may_have_update_v<T>, or false for a T that is not defined (an
+/// implementation without a C++ type is its own build error,
+/// implementation_type_is_defined; it adds none here).
+template <class T, bool = is_complete<T>::value>
+inline constexpr bool defined_and_may_update_v = false;
+template <class T>
+inline constexpr bool defined_and_may_update_v<T, true> = may_have_update_v<T>;
 template <class... I>
-struct any_may_have_update<type_list<I...>> : std::bool_constant<(may_have_update_v<typename I::type> || ...)> {};
+struct any_may_have_update<type_list<I...>> : std::bool_constant<(defined_and_may_update_v<typename I::type> || ...)> {};
 
 /// Whether an implementation of one of Behaviors (a type_list) may have
 /// update(ctx): then a tick has work to do even when nothing changed.
 template <class Behaviors>
-struct some_behavior_may_update;
+struct some_behavior_may_update {  // not a type_list: a graph that is its own build error
+    static constexpr bool value = false;
+};
 template <class... B>
 struct some_behavior_may_update<type_list<B...>> {
     // an array, not a fold: a graph may have a thousand behaviors (borg/detail/in_order.hpp)
