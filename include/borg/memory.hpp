@@ -440,9 +440,9 @@ public:
 
     /// A count of the writes that stored something (one per write call,
     /// an array's whole write one, a refused write none, unless an array
-    /// write stored some of its elements): if it has not moved, no value,
-    /// stamp or latch has changed.
-    /// (32 bits: compared for equality only, a wrap is harmless.)
+    /// write stored some of its elements; a new watch() counts too): if it
+    /// has not moved, no value, stamp or latch has changed. (32 bits:
+    /// compared for equality only, a wrap is harmless.)
     [[nodiscard]] constexpr std::uint32_t writes() const noexcept { return writes_; }
 
     /// The last time up to which every key (and array element) fresh at
@@ -490,6 +490,7 @@ public:
             group.queries[group.watched] = &query;
             group.latched[group.watched] = query.holds_now(*this);
             ++group.watched;
+            ++writes_;  // a query's answer may change with its new latch: as a write would
             return true;
         }
     }
