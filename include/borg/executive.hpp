@@ -53,17 +53,17 @@ namespace detail {
 /// executive::quiet()): the events so far; at the end of the last tick the
 /// events, the memory's writes, its time if nothing happened in it (else
 /// NaN), and the earliest deadline of the instances it ran; from them,
-/// once per quiet spell, the time until which nothing can change. Counts
+/// once per quiet spell, the time until which nothing can change (NaN: not
+/// known yet). Counts
 /// are compared for equality only: 32 bits wrap harmlessly.
 struct quiet_marks {
     std::uint32_t events = 0;
     std::uint32_t events_then = 0;
     std::uint32_t writes_then = 0;
-    bool until_known = false;
     std::uint64_t ticks = 0;
     seconds since = std::numeric_limits<double>::quiet_NaN();
     seconds deadline = std::numeric_limits<double>::infinity();
-    seconds until = 0;
+    seconds until = std::numeric_limits<double>::quiet_NaN();
 };
 /// ... and one that does not (a graph with updates): nothing.
 struct no_quiet_marks {};
@@ -182,7 +182,7 @@ public:
                                                                                  : std::numeric_limits<double>::quiet_NaN();
             quiet_.events_then = quiet_.events;
             quiet_.writes_then = memory_.writes();
-            quiet_.until_known = false;
+            quiet_.until = std::numeric_limits<double>::quiet_NaN();
         } else {
             root_.tick(*this);
         }
@@ -344,10 +344,9 @@ private:
         if (!skip_enabled_ || !(quiet_.since == quiet_.since) || quiet_.events != quiet_.events_then ||
             memory_.writes() != quiet_.writes_then)
             return false;
-        if (!quiet_.until_known) {  // once per quiet spell: the keys fresh at its start
+        if (!(quiet_.until == quiet_.until)) {  // once per quiet spell: the keys fresh at its start
             const seconds fresh = memory_.fresh_until(quiet_.since);
             quiet_.until = fresh < quiet_.deadline ? fresh : quiet_.deadline;
-            quiet_.until_known = true;
         }
         return memory_.now() <= quiet_.until;
     }

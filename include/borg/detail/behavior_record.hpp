@@ -27,17 +27,10 @@ namespace borg::detail {
 template <class B>
 struct behavior_record;
 
-template <class List>
-struct records_of;
-template <class... C>
-struct records_of<type_list<C...>> {
-    using type = child_slots<behavior_record<C>...>;
-};
-
 /// The records of the children of implementation I, while I runs (an
 /// alias, not a class: one instantiation fewer per implementation).
 template <class I>
-using implementation_record = typename records_of<child_behaviors_t<I>>::type;
+using implementation_record = typename child_slots_for<behavior_record, child_behaviors_t<I>>::type;
 
 /// The slot of the record of the K-th child of implementation I (in
 /// implementation_record<I>), reached by a cast as the child's

@@ -37,6 +37,16 @@ struct child_slots_of<std::index_sequence<K...>, T...> : child_slot<K, T>... {
 template <class... T>
 using child_slots = child_slots_of<std::index_sequence_for<T...>, T...>;
 
+/// The slots of a Wrap<C> for each C of List (a type_list of behaviors):
+/// an implementation's children's instances (Wrap = behavior_instance) or
+/// their records (Wrap = detail::behavior_record).
+template <template <class> class Wrap, class List>
+struct child_slots_for;
+template <template <class> class Wrap, template <class...> class L, class... C>
+struct child_slots_for<Wrap, L<C...>> {
+    using type = child_slots<Wrap<C>...>;
+};
+
 /// The K-th child.
 template <std::size_t K, class T>
 [[nodiscard]] constexpr T& child_at(child_slot<K, T>& slot) noexcept {

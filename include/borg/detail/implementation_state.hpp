@@ -22,13 +22,6 @@ class behavior_instance;
 
 namespace detail {
 
-template <class List>
-struct instances_of;
-template <class... C>
-struct instances_of<type_list<C...>> {
-    using type = child_slots<behavior_instance<C>...>;
-};
-
 /// The running state of implementation I: the user's object and the
 /// instances of its children.
 template <class I>
@@ -39,7 +32,7 @@ struct implementation_state {
     // initializers member by member (value-initializing it, or `{}`, would
     // first zero all of its bytes, the storage below every child, at every start).
     typename I::type implementation{};
-    typename instances_of<child_behaviors_t<I>>::type children{};
+    typename child_slots_for<behavior_instance, child_behaviors_t<I>>::type children{};
 };
 
 /// The K-th child declaration of implementation I, as a constant: read in

@@ -66,11 +66,11 @@ BORG_COLD constexpr seconds last_within_search(seconds stamp, seconds span) noex
 /// much as span's own spacing), found by stepping from u. u is positive, so
 /// the doubles next to it are those whose bits are u's plus or minus one
 /// (the largest finite double plus one is +infinity, which does not pass).
-/// Other stamps, and a sum that overflows, go to the search.
-BORG_COLD constexpr seconds last_within_near(seconds stamp, seconds span) noexcept {
-    constexpr double infinity = std::numeric_limits<double>::infinity();
-    if (!(stamp >= 0) || !(span > 0) || !(span < infinity) || !(stamp + span < infinity))
-        return last_within_search(stamp, span);
+/// Other stamps, and a sum that overflows, go to the search. For a stamp
+/// below span (what last_within gives it), so that a stamp of at least 0
+/// means a positive span, and a finite sum a finite span.
+BORG_INLINE constexpr seconds last_within_near(seconds stamp, seconds span) noexcept {
+    if (!(stamp >= 0) || !(stamp + span < std::numeric_limits<double>::infinity())) return last_within_search(stamp, span);
     auto bits = std::bit_cast<std::uint64_t>(stamp + span);
     while (!(std::bit_cast<double>(bits) - stamp <= span)) --bits;  // stops at span at the latest
     while (std::bit_cast<double>(bits + 1) - stamp <= span) ++bits;
@@ -91,20 +91,7 @@ BORG_INLINE constexpr seconds last_within(seconds stamp, seconds span) noexcept 
         const double u = stamp + span;
         return u - stamp <= span ? u : std::bit_cast<double>(std::bit_cast<std::uint64_t>(u) - 1);
     }
-    // A stamp from 0 to span (a clock that starts at 0): mostly u or the
-    // double below it, which is the answer if it passes and the double
-    // above it does not (x - stamp does not decrease as x grows); else
-    // last_within_near steps further.
-    const double u = stamp + span;
-    if (stamp >= 0 && u < std::numeric_limits<double>::infinity()) {
-        const auto bits = std::bit_cast<std::uint64_t>(u);  // u >= span > 0: its neighbours are its bits +- 1
-        if (u - stamp <= span) {
-            if (!(std::bit_cast<double>(bits + 1) - stamp <= span)) return u;
-        } else if (std::bit_cast<double>(bits - 1) - stamp <= span) {
-            return std::bit_cast<double>(bits - 1);
-        }
-    }
-    return last_within_near(stamp, span);
+    return last_within_near(stamp, span);  // a stamp from 0 to span (a clock that starts at 0), inline too
 }
 
 }  // namespace borg::detail
