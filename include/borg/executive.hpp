@@ -269,14 +269,14 @@ public:
     /// (no `.template` where the executive's type depends on a template parameter).
     template <class B>
     [[nodiscard]] constexpr auto& selector(const B&) noexcept {
-        static_assert(detail::list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
-        if constexpr (detail::list_contains_v<behaviors, B>) return selector<B>();
+        static_assert(detail::list_contains<behaviors, B>::value, "borg executive: the behavior is not part of this executive's graph");
+        if constexpr (detail::list_contains<behaviors, B>::value) return selector<B>();
         else return selector<Root>();  // not reached: the build fails above, with that one error
     }
     template <class B>
     [[nodiscard]] constexpr const auto& selector(const B&) const noexcept {
-        static_assert(detail::list_contains_v<behaviors, B>, "borg executive: the behavior is not part of this executive's graph");
-        if constexpr (detail::list_contains_v<behaviors, B>) return selector<B>();
+        static_assert(detail::list_contains<behaviors, B>::value, "borg executive: the behavior is not part of this executive's graph");
+        if constexpr (detail::list_contains<behaviors, B>::value) return selector<B>();
         else return selector<Root>();  // not reached: the build fails above, with that one error
     }
 

@@ -229,9 +229,9 @@ using walked_children_t = typename walked_children<I>::type;
 template <class Root>
 struct walk_from {
     using universe = typename graph_universe<Root>::type;
-    static constexpr std::size_t root = position_in_v<universe, Root>;
+    static constexpr std::size_t root = position_in<universe, Root>::value;
     static_assert(root != absent, "borg graph: the root behavior is not in the list of its config's behaviors");
-    static constexpr auto value = graph_walk<walked_children_t, universe>::from(root);
+    static constexpr auto value = graph_walk<walked_children_t, graph_universe<Root>>::from(root);
 };
 
 template <class Walk, std::size_t... K>

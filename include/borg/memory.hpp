@@ -189,8 +189,8 @@ public:
     /// Writes `v` to Key at time `at` (by default the time of the last tick).
     template <class Key, class V>
     constexpr write_status write(const V& v, seconds at) noexcept {
-        static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
-        if constexpr (!detail::list_contains_v<keys, Key>) {
+        static_assert(detail::list_contains<keys, Key>::value, "borg memory: the key is not part of this memory's schema");
+        if constexpr (!detail::list_contains<keys, Key>::value) {
             return write_status::ok;  // not reached: the build fails above, with that one error
         } else if constexpr (expr::array_key<Key>) {
             return write_array<Key>(v, at);
@@ -269,12 +269,12 @@ public:
         (void)key;
         if constexpr (memory_key_argument<KeyArg>) {
             using Key = key_of_argument_t<KeyArg>;
-            static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+            static_assert(detail::list_contains<keys, Key>::value, "borg memory: the key is not part of this memory's schema");
             static_assert(expr::array_key<Key>,
                           "borg memory: write(key, index, value, t) writes an element of an array key; this key is "
                           "not an array: write(key, value, t)");
             static_assert(expr::integer_value<I>, "borg memory: an array key's index is an integer");
-            if constexpr (detail::list_contains_v<keys, Key> && expr::array_key<Key> && expr::integer_value<I>) {
+            if constexpr (detail::list_contains<keys, Key>::value && expr::array_key<Key> && expr::integer_value<I>) {
                 if (!in_extent<Key>(i)) return refuse(write_status::refused_index_out_of_range);
                 const write_status st = store_element<Key>(static_cast<std::size_t>(i), v, at);
                 if (st != write_status::ok) return refuse(st);
@@ -293,11 +293,11 @@ public:
     /// The latest value of Key, or nothing if it was never written.
     template <class Key>
     [[nodiscard]] constexpr std::optional<typename Key::type> value() const noexcept {
-        static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+        static_assert(detail::list_contains<keys, Key>::value, "borg memory: the key is not part of this memory's schema");
         static_assert(!expr::array_key<Key>,
                       "borg memory: this is an array key; name an element: value(key, index), written_at(key, index), "
                       "write(key, index, value, t), or write(key, values, t) for all of them");
-        if constexpr (detail::list_contains_v<keys, Key> && !expr::array_key<Key>) {
+        if constexpr (detail::list_contains<keys, Key>::value && !expr::array_key<Key>) {
             const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
             if (!slot.written) return std::nullopt;
             return slot.value;
@@ -320,11 +320,11 @@ public:
         (void)key;
         if constexpr (memory_key_argument<KeyArg>) {
             using Key = key_of_argument_t<KeyArg>;
-            static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+            static_assert(detail::list_contains<keys, Key>::value, "borg memory: the key is not part of this memory's schema");
             static_assert(!expr::array_key<Key>,
                       "borg memory: this is an array key; name an element: value(key, index), written_at(key, index), "
                       "write(key, index, value, t), or write(key, values, t) for all of them");
-            if constexpr (detail::list_contains_v<keys, Key> && !expr::array_key<Key>) {
+            if constexpr (detail::list_contains<keys, Key>::value && !expr::array_key<Key>) {
                 const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
                 if (!slot.written) return std::optional<typename Key::type>{};
                 return std::optional<typename Key::type>{slot.value};
@@ -337,11 +337,11 @@ public:
     /// When Key was last written (borg::never if it was not).
     template <class Key>
     [[nodiscard]] constexpr seconds written_at() const noexcept {
-        static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+        static_assert(detail::list_contains<keys, Key>::value, "borg memory: the key is not part of this memory's schema");
         static_assert(!expr::array_key<Key>,
                       "borg memory: this is an array key; name an element: value(key, index), written_at(key, index), "
                       "write(key, index, value, t), or write(key, values, t) for all of them");
-        if constexpr (detail::list_contains_v<keys, Key> && !expr::array_key<Key>)
+        if constexpr (detail::list_contains<keys, Key>::value && !expr::array_key<Key>)
             return static_cast<const detail::key_slot<Key>&>(slots_).written_at;
         else return never;  // not reached: the build fails above, with that one error
     }
@@ -370,11 +370,11 @@ public:
         (void)key;
         if constexpr (memory_key_argument<KeyArg>) {
             using Key = key_of_argument_t<KeyArg>;
-            static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+            static_assert(detail::list_contains<keys, Key>::value, "borg memory: the key is not part of this memory's schema");
             static_assert(expr::array_key<Key>, "borg memory: value(key, index) reads an element of an array key; "
                                                 "this key is not an array: value(key)");
             static_assert(expr::integer_value<I>, "borg memory: an array key's index is an integer");
-            if constexpr (detail::list_contains_v<keys, Key> && expr::array_key<Key> && expr::integer_value<I>) {
+            if constexpr (detail::list_contains<keys, Key>::value && expr::array_key<Key> && expr::integer_value<I>) {
                 const auto& slot = static_cast<const detail::key_slot<Key>&>(slots_);
                 if (!in_extent<Key>(i) || !slot.written[static_cast<std::size_t>(i)])
                     return std::optional<typename Key::type>{};
@@ -395,11 +395,11 @@ public:
         (void)key;
         if constexpr (memory_key_argument<KeyArg>) {
             using Key = key_of_argument_t<KeyArg>;
-            static_assert(detail::list_contains_v<keys, Key>, "borg memory: the key is not part of this memory's schema");
+            static_assert(detail::list_contains<keys, Key>::value, "borg memory: the key is not part of this memory's schema");
             static_assert(expr::array_key<Key>, "borg memory: written_at(key, index) reads an element of an array "
                                                 "key; this key is not an array: written_at(key)");
             static_assert(expr::integer_value<I>, "borg memory: an array key's index is an integer");
-            if constexpr (detail::list_contains_v<keys, Key> && expr::array_key<Key> && expr::integer_value<I>) {
+            if constexpr (detail::list_contains<keys, Key>::value && expr::array_key<Key> && expr::integer_value<I>) {
                 if (!in_extent<Key>(i)) return never;
                 return static_cast<const detail::key_slot<Key>&>(slots_).written_at[static_cast<std::size_t>(i)];
             } else {
@@ -477,8 +477,8 @@ public:
         static_assert(!expr::reads_parameter_v<Q>,
                       "borg memory: m.wasever(...) cannot read a parameter (self.<name>): its latch is kept by the "
                       "memory for all instances alike; compare the parameter outside m.wasever");
-        if constexpr (!detail::list_contains_v<distinct_watched, Q>) {
-            static_assert(detail::list_contains_v<distinct_watched, Q>,
+        if constexpr (!detail::list_contains<distinct_watched, Q>::value) {
+            static_assert(detail::list_contains<distinct_watched, Q>::value,
                           "borg memory: this memory has no latch for queries of this type; list the query's "
                           "type in the memory's Watched list");
             return false;
@@ -543,7 +543,7 @@ public:
 
     template <class Q>
     [[nodiscard]] constexpr bool wasever(const Q& query) const noexcept {
-        if constexpr (detail::list_contains_v<distinct_watched, Q>) {
+        if constexpr (detail::list_contains<distinct_watched, Q>::value) {
             const auto& group = std::get<group_index<Q>()>(latches_);
             for (std::size_t i = 0; i != group.watched; ++i)
                 if (group.queries[i] == &query) return group.latched[i];
@@ -585,7 +585,7 @@ private:
                 (
                     [&](auto& g) {
                         using Q = typename std::remove_reference_t<decltype(g)>::query_type;
-                        if constexpr (detail::list_contains_v<expr::keys_read_t<Q>, Key>) {
+                        if constexpr (detail::list_contains<expr::keys_read_t<Q>, Key>::value) {
                             for (std::size_t i = 0; i != g.watched; ++i)
                                 if (!g.latched[i] && g.queries[i]->holds_now(*this)) g.latched[i] = true;
                         }

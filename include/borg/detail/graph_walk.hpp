@@ -30,17 +30,23 @@ struct graph_edge {
     std::size_t target = 0;
 };
 
-template <class Universe, class... C>
+// The universe is named by a tag (UniverseTag::type is the list), never
+// spelt out as a template argument of what is compiled once per behavior:
+// a compiler mangles each such symbol's name with the whole list, and
+// g++'s mangler searches its substitutions linearly, which at a thousand
+// behaviors cost g++ about ten seconds for the graph walk alone.
+
+template <class UniverseTag, class... C>
 constexpr std::array<std::size_t, sizeof...(C)> positions_of(type_list<C...>) noexcept {
-    return {position_in_v<Universe, C>...};
+    return {position_in<typename UniverseTag::type, C>::value...};
 }
 
 /// Every child of every implementation of behavior B, in declared order.
 /// ChildBehaviors<I> is the list of behaviors of implementation I's children.
-template <class Universe, class B, template <class> class ChildBehaviors, class Implementations = typename B::implementations>
+template <class UniverseTag, class B, template <class> class ChildBehaviors, class Implementations = typename B::implementations>
 struct behavior_edges;
-template <class Universe, class B, template <class> class ChildBehaviors, class... I>
-struct behavior_edges<Universe, B, ChildBehaviors, type_list<I...>> {
+template <class UniverseTag, class B, template <class> class ChildBehaviors, class... I>
+struct behavior_edges<UniverseTag, B, ChildBehaviors, type_list<I...>> {
     static constexpr std::size_t count = (ChildBehaviors<I>::size + ... + 0);
     static constexpr std::array<graph_edge, count + 1> value = [] {  // (+ 1: never an empty array)
         std::array<graph_edge, count + 1> edges{};
@@ -49,7 +55,7 @@ struct behavior_edges<Universe, B, ChildBehaviors, type_list<I...>> {
             for (std::size_t t : targets) edges[n++] = {implementation, t};
             ++implementation;
         };
-        (add(positions_of<Universe>(ChildBehaviors<I>{})), ...);  // (one step per implementation: at most 64)
+        (add(positions_of<UniverseTag>(ChildBehaviors<I>{})), ...);  // (one step per implementation: at most 64)
         return edges;
     }();
 };
@@ -72,15 +78,15 @@ struct graph_walk_result {
     std::size_t stranger_child = 0;
 };
 
-/// The walk over behaviors Bs (the universe) from the one at `root`.
-template <template <class> class ChildBehaviors, class Universe>
+/// The walk over behaviors Bs (the universe, UniverseTag::type) from the one at `root`.
+template <template <class> class ChildBehaviors, class UniverseTag, class Universe = typename UniverseTag::type>
 struct graph_walk;
-template <template <class> class ChildBehaviors, class... Bs>
-struct graph_walk<ChildBehaviors, type_list<Bs...>> {
+template <template <class> class ChildBehaviors, class UniverseTag, class... Bs>
+struct graph_walk<ChildBehaviors, UniverseTag, type_list<Bs...>> {
     using universe = type_list<Bs...>;
     static constexpr std::size_t size = sizeof...(Bs);
-    static constexpr std::array<const graph_edge*, size> edges{behavior_edges<universe, Bs, ChildBehaviors>::value.data()...};
-    static constexpr std::array<std::size_t, size> edge_count{behavior_edges<universe, Bs, ChildBehaviors>::count...};
+    static constexpr std::array<const graph_edge*, size> edges{behavior_edges<UniverseTag, Bs, ChildBehaviors>::value.data()...};
+    static constexpr std::array<std::size_t, size> edge_count{behavior_edges<UniverseTag, Bs, ChildBehaviors>::count...};
 
     static constexpr graph_walk_result<size> from(std::size_t root) noexcept {
         graph_walk_result<size> r{};

@@ -157,13 +157,13 @@ std::integral_constant<std::size_t, I> position_among(const indexed_type<I, T>*)
 template <class T>
 std::integral_constant<std::size_t, absent> position_among(const void*);
 
+/// position_in<List, T>::value (a std::integral_constant's: no variable
+/// whose mangled name spells the list, see position_in_v).
 template <class List, class T>
 struct position_in;
 template <class... Ts, class T>
-struct position_in<type_list<Ts...>, T> {
-    static constexpr std::size_t value =
-        decltype(position_among<T>(static_cast<const type_index<std::index_sequence_for<Ts...>, Ts...>*>(nullptr)))::value;
-};
+struct position_in<type_list<Ts...>, T>
+    : decltype(position_among<T>(static_cast<const type_index<std::index_sequence_for<Ts...>, Ts...>*>(nullptr))) {};
 
 /// The I-th type of List.
 template <class List, std::size_t I>
@@ -197,7 +197,12 @@ constexpr void for_each_type(type_list<T...>, F&& f) {
     }
 }
 
-/// The position of T in List, whose types are distinct, or absent.
+/// The position of T in List, whose types are distinct, or absent. A
+/// variable per list and type, whose mangled name spells the list: for
+/// short lists (a behavior's implementations). For the long ones (a
+/// graph's behaviors, a memory's keys) position_in<List, T>::value and
+/// list_contains<List, T>::value name no variable of their own; g++
+/// spends time quadratic in a name's length mangling it.
 template <class List, class T>
 inline constexpr std::size_t position_in_v = position_in<List, T>::value;
 
