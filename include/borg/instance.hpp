@@ -82,7 +82,9 @@ public:
     // (and what instance_core answers: state, failed, name, id, started_at, ...)
 
     /// Why the failed flag is set: each reason once, in the order it happened.
-    [[nodiscard]] constexpr failure_view reasons() const noexcept { return record().reasons.view(failure_table.data()); }
+    [[nodiscard]] constexpr failure_view reasons() const noexcept {
+        return record().reasons.view(detail::failure_table_v<Behavior>.data());
+    }
     [[nodiscard]] constexpr const params_type& params() const noexcept { return params_; }
     [[nodiscard]] static constexpr const std::array<std::string_view, implementation_count>&
     implementation_names() noexcept {
@@ -130,7 +132,7 @@ public:
     /// Sets the failed flag with a reason.
     template <class RT>
     BORG_COLD void set_failed(RT& rt, failure_reason::kind_t kind, std::string_view text) {
-        fail(rt, sink(), kind, text);
+        fail(rt, kind, text);
     }
 
     /// One tick of this instance, which must be running (status() ==
@@ -176,34 +178,20 @@ public:
 private:
     using storage_type = typename detail::storage_for<detail::implementation_state, implementations>::type;
 
-    /// The texts of B's reasons other than set_failed's: "timeout", then
-    /// each exception's (a failure record's code indexes it).
-    template <std::size_t... K>
-    static constexpr std::array<std::string_view, 1 + exception_count> failure_table_of(std::index_sequence<K...>) noexcept {
-        return {std::string_view{"timeout"}, std::string_view{detail::exception_v<Behavior, K>.text}...};
-    }
-    static constexpr std::array<std::string_view, 1 + exception_count> failure_table =
-        failure_table_of(std::make_index_sequence<exception_count>{});
-    /// The code of exception K: that of the first exception with its text
+    /// The code of exception K in B's table of reasons
+    /// (detail::failure_table_v): that of the first exception with its text
     /// (two with one text are one reason, as their texts are).
     template <std::size_t K>
     static constexpr std::uint8_t exception_code = [] {
+        constexpr const auto& table = detail::failure_table_v<Behavior>;
         std::size_t k = 1;
-        while (failure_table[k] != failure_table[1 + K]) ++k;
+        while (table[k] != table[1 + K]) ++k;
         return static_cast<std::uint8_t>(k);
     }();
 
     [[nodiscard]] constexpr record_type& record() noexcept { return static_cast<record_type&>(*record_); }
     [[nodiscard]] constexpr const record_type& record() const noexcept { return static_cast<const record_type&>(*record_); }
 
-    [[nodiscard]] constexpr failure_sink sink() noexcept {
-        return record().reasons.sink(failure_table.data(), failure_table.size());
-    }
-    /// Sets the failed flag with the reason of B's table at `code`.
-    template <class RT>
-    BORG_COLD void fail_with(RT& rt, std::uint8_t code) {
-        fail(rt, sink(), code);
-    }
 
     /// B's steps for the shared rare paths, where B's selector is, and this
     /// instance's retry_state (if B retries).
@@ -273,14 +261,14 @@ private:
         }
         // 2. timeout
         if constexpr (Behavior::timeout != no_timeout) {
-            if (times_out(rt.now())) fail_with(rt, 0);
+            if (times_out(rt.now())) fail(rt, std::uint8_t{0});
             if constexpr (RT::skips_quiet_ticks) rt.note_deadline(deadline_);  // when a quiet spell must end
         }
         // 3. exceptions: each that holds sets the failed flag with its text
         bool exception = false;
         ((detail::exception_v<Behavior, E>.holds(
               static_cast<detail::condition_env_t<env_type, decltype(detail::exception_v<Behavior, E>)>>(env))
-              ? (exception = true, fail_with(rt, exception_code<E>))
+              ? (exception = true, fail(rt, exception_code<E>))
               : void()),
          ...);
         if (exception && stop_on_exception_) {

@@ -10,9 +10,13 @@
 // implementation's records of children and points each child at its own.
 #pragma once
 
+#include <array>
 #include <cstddef>
+#include <string_view>
+#include <utility>
 
 #include "borg/detail/child_slots.hpp"
+#include "borg/detail/implementation_state.hpp"
 #include "borg/detail/implementation_storage.hpp"
 #include "borg/detail/instance_record.hpp"
 #include "borg/detail/type_list_operations.hpp"
@@ -44,6 +48,40 @@ template <class B>
 inline constexpr std::size_t failure_capacity_v =
     (B::timeout != no_timeout ? 1 : 0) + unqualified_t<decltype(B::exceptions)>::size + failure_text_slots;
 
+/// The texts of B's failure reasons other than set_failed's: "timeout",
+/// then each exception's (a failure record's code indexes it).
+template <class B, std::size_t... K>
+constexpr std::array<std::string_view, 1 + sizeof...(K)> failure_table_of(std::index_sequence<K...>) noexcept {
+    return {std::string_view{"timeout"}, std::string_view{exception_v<B, K>.text}...};
+}
+template <class B>
+inline constexpr std::array<std::string_view, 1 + unqualified_t<decltype(B::exceptions)>::size> failure_table_v =
+    failure_table_of<B>(std::make_index_sequence<unqualified_t<decltype(B::exceptions)>::size>{});
+
+/// A record with room for Capacity failure reasons; every behavior_record
+/// is one, so that the behaviors keeping as many reasons share the code
+/// that reaches them (failure_sink_of).
+template <std::size_t Capacity>
+struct failure_record : instance_record {
+    using instance_record::instance_record;
+    failure_list<Capacity> reasons;
+};
+
+/// The reasons of `r`, a failure_record<Capacity>, with the texts of its behavior's table.
+template <std::size_t Capacity>
+failure_sink failure_sink_of(instance_record& r, const behavior_facts& f) noexcept {
+    return static_cast<failure_record<Capacity>&>(r).reasons.sink(f.failure_table, f.failure_table_size);
+}
+
+/// The facts of behavior B.
+template <class B>
+inline constexpr behavior_facts behavior_facts_v{B::name,
+                                                 implementation_names_v<B>.data(),
+                                                 implementation_names_v<B>.size(),
+                                                 failure_table_v<B>.data(),
+                                                 failure_table_v<B>.size(),
+                                                 &failure_sink_of<failure_capacity_v<B>>};
+
 /// No room: none of B's implementations has children.
 struct no_child_records {};
 
@@ -59,15 +97,14 @@ struct child_records_storage<Implementations, true> {
 };
 
 template <class B>
-struct behavior_record : instance_record {
+struct behavior_record : failure_record<failure_capacity_v<B>> {
     /// The facts of B; no reason; the children's room left alone (a run builds
     /// the records of its children when it starts). User-provided, so that a
     /// parent's `{}` for it does not zero the room first.
-    constexpr behavior_record() noexcept : instance_record(behavior_facts_v<B>) {}
+    constexpr behavior_record() noexcept : failure_record<failure_capacity_v<B>>(behavior_facts_v<B>) {}
     behavior_record(const behavior_record&) = delete;
     behavior_record& operator=(const behavior_record&) = delete;
 
-    failure_list<failure_capacity_v<B>> reasons;
     [[no_unique_address]] typename child_records_storage<typename B::implementations>::type children;
 };
 

@@ -257,12 +257,17 @@ protected:
         return status_ == status::running;
     }
 
+    // Failures. The reasons are reached through the behavior's facts
+    // (behavior_facts::reasons), so that these are compiled once per
+    // runtime type: a function per behavior building its reasons' sink cost
+    // g++ about a quarter of its time on a graph of a thousand behaviors.
+
     /// Sets the failed flag with a reason.
     template <class RT>
-    BORG_COLD void fail(RT& rt, failure_sink reasons, failure_reason::kind_t kind, std::string_view text) {
+    BORG_COLD void fail(RT& rt, failure_reason::kind_t kind, std::string_view text) {
         const bool was_failed = failed_;
         failed_ = true;
-        if (reasons.add(failure_reason{kind, text, rt.now()}))
+        if (reasons_sink().add(failure_reason{kind, text, rt.now()}))
             report(rt, kind == failure_reason::exception ? trace_event::exception : trace_event::failure, text);
         else if (!was_failed)
             rt.note_change();  // the flag is new, the reason not (it did not fit)
@@ -270,14 +275,15 @@ protected:
     /// Sets the failed flag with the reason of the behavior's table at
     /// `code` (0: the timeout; 1 + k: the k-th exception).
     template <class RT>
-    BORG_COLD void fail(RT& rt, failure_sink reasons, std::uint8_t code) {
+    BORG_COLD void fail(RT& rt, std::uint8_t code) {
         const bool was_failed = failed_;
         failed_ = true;
-        if (reasons.add(code, rt.now()))
-            report(rt, code == 0 ? trace_event::failure : trace_event::exception, reasons.table[code]);
+        if (reasons_sink().add(code, rt.now()))
+            report(rt, code == 0 ? trace_event::failure : trace_event::exception, record_->facts->failure_table[code]);
         else if (!was_failed)
             rt.note_change();
     }
+    [[nodiscard]] failure_sink reasons_sink() noexcept { return record_->facts->reasons(*record_, *record_->facts); }
 
     static constexpr std::uint8_t no_implementation = 0xFF;
 

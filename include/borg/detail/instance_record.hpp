@@ -17,16 +17,29 @@
 #include <cstdint>
 #include <string_view>
 
+#include "borg/status.hpp"
 #include "borg/time.hpp"
 
 namespace borg::detail {
 
-/// What an instance knows of its behavior without being a template: the
-/// behavior's name and its implementations' names (one per behavior, static).
+struct instance_record;
+
+/// What an instance knows of its behavior without being a template (one
+/// per behavior, static, see behavior_facts_v in
+/// borg/detail/behavior_record.hpp): the behavior's name, its
+/// implementations' names, the texts of its failure reasons other than
+/// set_failed's ("timeout", then each exception's), and where a record of
+/// it keeps its reasons. The code shared by all behaviors records a
+/// failure through them, so that no function per behavior does.
 struct behavior_facts {
     std::string_view behavior;
     const std::string_view* implementations = nullptr;
     std::size_t implementation_count = 0;
+    const std::string_view* failure_table = nullptr;
+    std::size_t failure_table_size = 0;
+    /// The reasons of a record of this behavior, to add to (one function
+    /// per number of reasons kept, shared by the behaviors keeping as many).
+    failure_sink (*reasons)(instance_record&, const behavior_facts&) noexcept = nullptr;
 };
 
 template <class List>
@@ -39,11 +52,6 @@ struct implementation_names_of<L<I...>> {
 /// The names of behavior B's implementations, in declared order.
 template <class B>
 inline constexpr const auto& implementation_names_v = implementation_names_of<typename B::implementations>::value;
-
-/// The facts of behavior B.
-template <class B>
-inline constexpr behavior_facts behavior_facts_v{B::name, implementation_names_v<B>.data(),
-                                                 implementation_names_v<B>.size()};
 
 /// The part of an instance's record that is the same for every behavior:
 /// read when the instance is named, reported, asked about, or when a run
