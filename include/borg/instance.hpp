@@ -192,7 +192,6 @@ private:
     [[nodiscard]] constexpr record_type& record() noexcept { return static_cast<record_type&>(*record_); }
     [[nodiscard]] constexpr const record_type& record() const noexcept { return static_cast<const record_type&>(*record_); }
 
-
     /// B's steps for the shared rare paths, where B's selector is, and this
     /// instance's retry_state (if B retries).
     template <class RT>

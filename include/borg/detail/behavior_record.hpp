@@ -69,8 +69,8 @@ struct failure_record : instance_record {
 
 /// The reasons of `r`, a failure_record<Capacity>, with the texts of its behavior's table.
 template <std::size_t Capacity>
-failure_sink failure_sink_of(instance_record& r, const behavior_facts& f) noexcept {
-    return static_cast<failure_record<Capacity>&>(r).reasons.sink(f.failure_table, f.failure_table_size);
+failure_sink failure_sink_of(instance_record& r) noexcept {
+    return static_cast<failure_record<Capacity>&>(r).reasons.sink(r.facts->failure_table, r.facts->failure_table_size);
 }
 
 /// The facts of behavior B.

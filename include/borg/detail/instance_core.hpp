@@ -283,7 +283,7 @@ protected:
         else if (!was_failed)
             rt.note_change();
     }
-    [[nodiscard]] failure_sink reasons_sink() noexcept { return record_->facts->reasons(*record_, *record_->facts); }
+    [[nodiscard]] failure_sink reasons_sink() noexcept { return record_->facts->reasons(*record_); }
 
     static constexpr std::uint8_t no_implementation = 0xFF;
 

@@ -39,7 +39,7 @@ struct behavior_facts {
     std::size_t failure_table_size = 0;
     /// The reasons of a record of this behavior, to add to (one function
     /// per number of reasons kept, shared by the behaviors keeping as many).
-    failure_sink (*reasons)(instance_record&, const behavior_facts&) noexcept = nullptr;
+    failure_sink (*reasons)(instance_record&) noexcept = nullptr;
 };
 
 template <class List>
